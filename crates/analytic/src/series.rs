@@ -1,0 +1,227 @@
+//! The complete ring as the Fourier series of the coupled system (Eq. 5a), with a rigorous
+//! truncation bound and Kummer acceleration.
+
+use crate::error::AnalyticError;
+use crate::util::{reduce_angle, Sum};
+use num_complex::Complex64;
+use shell::Coefficients;
+use std::f64::consts::PI;
+
+/// The largest number of terms [`RingSeries::new`] will use.
+pub const MAX_TERMS: u64 = 10_000_000;
+
+/// The Fourier series of the coupled system (MATH.md section 6), independent of Eq. 6:
+///
+/// ```text
+/// z(theta1)   = A4/A2 + (P*/pi) [ 1/A2 + 2 sum_{n>=1} cos(n theta1) / D(n) ]
+/// psi(theta1) = sum_{n>=1} psi_n sin(n theta1),   psi_n = A3 n z_n / (A5 n^2 + A4)
+/// D(n)        = n^4 - A1 n^2 + A2 + A3^2 n^2 / (A5 n^2 + A4)
+/// ```
+///
+/// where `z_n = (2 P*/pi) / D(n)`. Regular at `Omega = 0` (where `psi` is fixed by
+/// `psi(0) = psi(pi) = 0`).
+///
+/// ## Kummer acceleration
+/// With `mu^2 = -A4/A5` and `P(n) = (n^2 - mu^2) D(n) = n^6 - [(A1 + mu^2) n^4 - B n^2 + mu^2 A2]`,
+/// `B = A2 + mu^2 A1 + A3^2/A5` (a polynomial: no pole at `n = mu`),
+///
+/// ```text
+/// 1/D(n) - 1/n^4                 = r_n = (A1 n^4 - B n^2 + mu^2 A2) / (n^4 P(n))
+/// n/P(n) - 1/n^5                 = s_n = ((A1 + mu^2) n^4 - B n^2 + mu^2 A2) / (n^5 P(n))
+/// sum cos(n t)/n^4 = pi^4/90 - pi^2 t^2/12 + pi t^3/12 - t^4/48                 (0 <= t <= 2 pi)
+/// sum sin(n t)/n^5 = pi^4 t/90 - pi^2 t^3/36 + pi t^4/48 - t^5/240               (0 <= t <= 2 pi)
+/// z   = A4/A2 + P*/(pi A2) + (2 P*/pi) [ sum cos(n t)/n^4 + sum_{n<=N} r_n cos(n t) ]
+/// psi = (2 P*/pi) (A3/A5) [ sum sin(n t)/n^5 + sum_{n<=N} s_n sin(n t) ]
+/// ```
+///
+/// ## Truncation bound
+/// For `n > N`, `P(n) >= kappa n^6` with
+/// `kappa = 1 - (A1 + mu^2)/(N+1)^2 - |B|/(N+1)^4 - mu^2 A2/(N+1)^6` (each ratio falls with
+/// `n`; required `> 0`), and `sum_{n>N} n^-p <= N^(1-p)/(p-1)`, so for every `theta1`
+///
+/// ```text
+/// |z - z_N|   <= (2|P*|/pi)          [A1 N^-5/5 + |B| N^-7/7 + mu^2 A2 N^-9/9] / kappa
+/// |psi - psi_N| <= (2|P*|/pi) |A3/A5| [(A1 + mu^2) N^-6/6 + |B| N^-8/8 + mu^2 A2 N^-10/10] / kappa
+/// ```
+///
+/// [`RingSeries::new`] takes the smallest `N` for which both bounds are within the tolerance
+/// (about 1300 terms for `1e-16 |P*|` on the paper's model). Rounding in the sum (compensated)
+/// is not included in the bound; it is of order `1e-16 |P*|`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RingSeries {
+    coefficients: Coefficients,
+    r: Vec<f64>,
+    s: Vec<f64>,
+    bound_z: f64,
+    bound_psi: f64,
+}
+
+/// The two truncation bounds after `n` terms, `None` if `kappa <= 0` (too few terms for the
+/// bound to hold).
+fn bounds(c: &Coefficients, n: u64) -> Option<(f64, f64)> {
+    let scale = 2.0 * c.pstar.abs() / PI;
+    if n == 0 {
+        return (scale == 0.0).then_some((0.0, 0.0));
+    }
+    let (a1, mu2, b) = (c.a1, c.mu2, big_b(c).abs());
+    let m = (n + 1) as f64;
+    let m2 = m * m;
+    let kappa = 1.0 - (a1 + mu2) / m2 - b / (m2 * m2) - mu2 * c.a2 / (m2 * m2 * m2);
+    if !(kappa > 0.0) {
+        return None;
+    }
+    let nf = n as f64;
+    let p = |e: i32| nf.powi(-e);
+    let tz = (a1 * p(5) / 5.0 + b * p(7) / 7.0 + mu2 * c.a2 * p(9) / 9.0) / kappa;
+    let tp = ((a1 + mu2) * p(6) / 6.0 + b * p(8) / 8.0 + mu2 * c.a2 * p(10) / 10.0) / kappa;
+    Some((scale * tz, scale * (c.a3 / c.a5).abs() * tp))
+}
+
+/// `B = A2 + mu^2 A1 + A3^2/A5`.
+fn big_b(c: &Coefficients) -> f64 {
+    c.a2 + c.mu2 * c.a1 + c.a3 * c.a3 / c.a5
+}
+
+impl RingSeries {
+    /// The series with the fewest terms whose truncation bounds on `z` and on `psi` are both at
+    /// most `tol` (absolute, in units of `z`).
+    ///
+    /// # Errors
+    /// [`AnalyticError::InvalidTolerance`] unless `tol` is finite and `> 0`;
+    /// [`AnalyticError::TooManyTerms`] past [`MAX_TERMS`]; [`AnalyticError::ModalResonance`]
+    /// where `D(n) = 0` to rounding for a retained `n`.
+    pub fn new(c: &Coefficients, tol: f64) -> Result<Self, AnalyticError> {
+        if !(tol.is_finite() && tol > 0.0) {
+            return Err(AnalyticError::InvalidTolerance { tol });
+        }
+        let ok = |n: u64| bounds(c, n).is_some_and(|(z, p)| z <= tol && p <= tol);
+        let n = if ok(0) {
+            0
+        } else {
+            let mut hi = 1u64;
+            while !ok(hi) {
+                if hi >= MAX_TERMS {
+                    return Err(AnalyticError::TooManyTerms {
+                        tol,
+                        limit: MAX_TERMS,
+                    });
+                }
+                hi = (hi * 2).min(MAX_TERMS);
+            }
+            let mut lo = hi / 2; // not ok (or 0)
+            while hi - lo > 1 {
+                let mid = lo + (hi - lo) / 2;
+                if ok(mid) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            hi
+        };
+        Self::with_terms(c, n)
+    }
+
+    /// The series truncated after exactly `n` terms. Its bounds ([`RingSeries::bound_z`]) are
+    /// infinite if `n` is too small for them to hold.
+    ///
+    /// # Errors
+    /// [`AnalyticError::ModalResonance`] where `D(n) = 0` to rounding for some `n <= terms`.
+    pub fn with_terms(c: &Coefficients, terms: u64) -> Result<Self, AnalyticError> {
+        let b = big_b(c);
+        let len = usize::try_from(terms).unwrap_or(usize::MAX);
+        let mut r = Vec::with_capacity(len);
+        let mut s = Vec::with_capacity(len);
+        for k in 1..=terms {
+            let n = k as f64;
+            let n2 = n * n;
+            let n4 = n2 * n2;
+            let head = c.a1 * n4 - b * n2 + c.mu2 * c.a2;
+            let pn = n4 * n2 - (c.mu2 * n4 + head);
+            let scale = n4 * n2 + (c.a1 + c.mu2) * n4 + b.abs() * n2 + c.mu2 * c.a2;
+            if !(pn.abs() > 64.0 * f64::EPSILON * scale) {
+                return Err(AnalyticError::ModalResonance {
+                    n: k,
+                    stiffness: pn,
+                });
+            }
+            r.push(head / (n4 * pn));
+            s.push((head + c.mu2 * n4) / (n4 * n * pn));
+        }
+        let (bound_z, bound_psi) = bounds(c, terms).unwrap_or((f64::INFINITY, f64::INFINITY));
+        Ok(Self {
+            coefficients: *c,
+            r,
+            s,
+            bound_z,
+            bound_psi,
+        })
+    }
+
+    /// The number of terms `N` kept.
+    pub fn terms(&self) -> u64 {
+        self.r.len() as u64
+    }
+
+    /// The rigorous bound on `|z - z_N|` (for every `theta1`).
+    pub fn bound_z(&self) -> f64 {
+        self.bound_z
+    }
+
+    /// The rigorous bound on `|psi - psi_N|` (for every `theta1`).
+    pub fn bound_psi(&self) -> f64 {
+        self.bound_psi
+    }
+
+    /// The particular solution `z_p = A4/A2` (Eq. 8).
+    pub fn z_particular(&self) -> f64 {
+        self.coefficients.z_particular()
+    }
+
+    /// `z(theta1)` and `psi(theta1)` together (one pass of the recurrence).
+    pub fn z_psi(&self, theta: f64) -> (f64, f64) {
+        let c = &self.coefficients;
+        let t = reduce_angle(theta);
+        let sign = if t < 0.0 { -1.0 } else { 1.0 };
+        let u = t.abs();
+        let rot = Complex64::new(u.cos(), u.sin());
+        let mut e = rot;
+        let (mut zs, mut ps) = (Sum::default(), Sum::default());
+        for (rn, sn) in self.r.iter().zip(&self.s) {
+            zs.add(rn * e.re);
+            ps.add(sn * e.im);
+            e *= rot;
+        }
+        let pi2 = PI * PI;
+        // Horner forms of the two Kummer sums.
+        let k4 = pi2 * pi2 / 90.0 + u * u * (-pi2 / 12.0 + u * (PI / 12.0 - u / 48.0));
+        let k5 = u * (pi2 * pi2 / 90.0 + u * u * (-pi2 / 36.0 + u * (PI / 48.0 - u / 240.0)));
+        let scale = 2.0 * c.pstar / PI;
+        let z = c.a4 / c.a2 + c.pstar / (PI * c.a2) + scale * (k4 + zs.value());
+        let psi = sign * scale * (c.a3 / c.a5) * (k5 + ps.value());
+        (z, psi)
+    }
+
+    /// `z(theta1)`; `theta1` in radians from the load, reduced to `[-pi, pi]`.
+    pub fn z(&self, theta: f64) -> f64 {
+        self.z_psi(theta).0
+    }
+
+    /// `psi(theta1)`, odd in `theta1`.
+    pub fn psi(&self, theta: f64) -> f64 {
+        self.z_psi(theta).1
+    }
+
+    /// The integral of `z` over the ring, exact (only the `n = 0` term contributes):
+    /// `2 pi A4/A2 + 2 P*/A2`.
+    pub fn integral_of_z(&self) -> f64 {
+        let c = &self.coefficients;
+        2.0 * PI * c.a4 / c.a2 + 2.0 * c.pstar / c.a2
+    }
+
+    /// The tangential closure gap (MATH.md section 7) by [`Coefficients::closure_gap`], with
+    /// `z'''(pi) = 0` (every term of the series has `sin(n pi) = 0`): zero to rounding.
+    pub fn closure_gap(&self) -> f64 {
+        self.coefficients.closure_gap(self.integral_of_z(), 0.0)
+    }
+}

@@ -1,0 +1,128 @@
+//! The coefficients of the steady-state equations (Eqs. 5a and 6) and quantities built on them.
+
+use crate::groups::Groups;
+use crate::regime::{cubic_discriminant, Regime};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Coefficients of the coupled equations (Eq. 5a, corrected, MATH.md section 2)
+///
+/// ```text
+/// z'''' + A1 z'' + A2 z + A3 psi' = A4 + 2 P* delta(theta1)
+/// A5 psi'' - A4 psi - A3 z'       = 0
+/// A1 = 2 + wbar^2/alpha^2     A2 = 1 + (1 + kbar - wbar^2)/alpha^2
+/// A3 = (1 - 2 wbar^2)/alpha^2 A4 = wbar^2/alpha^2     A5 = (wbar^2 - 1)/alpha^2
+/// ```
+///
+/// and of the sixth-order form (Eqs. 6-7, `z^VI + H1 z^IV + H2 z'' - H3 z = -H4`)
+///
+/// ```text
+/// H1 = A1 - A4/A5   H2 = A2 - A4 A1/A5 + A3^2/A5   H3 = A4 A2/A5   H4 = A4^2/A5
+/// ```
+///
+/// together with the load `P*`, so that quantities needing it (the closure gap) live here.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Coefficients {
+    /// `A1 = 2 + wbar^2/alpha^2`.
+    pub a1: f64,
+    /// `A2 = 1 + (1 + kbar - wbar^2)/alpha^2`.
+    pub a2: f64,
+    /// `A3 = (1 - 2 wbar^2)/alpha^2`.
+    pub a3: f64,
+    /// `A4 = wbar^2/alpha^2`.
+    pub a4: f64,
+    /// `A5 = (wbar^2 - 1)/alpha^2` (negative).
+    pub a5: f64,
+    /// `H1 = A1 - A4/A5`.
+    pub h1: f64,
+    /// `H2 = A2 - A4 A1/A5 + A3^2/A5`.
+    pub h2: f64,
+    /// `H3 = A4 A2/A5` (negative when spinning, zero at rest).
+    pub h3: f64,
+    /// `H4 = A4^2/A5`.
+    pub h4: f64,
+    /// The load `P*`.
+    pub pstar: f64,
+    /// `mu^2 = wbar^2/(1 - wbar^2) = -A4/A5`.
+    pub mu2: f64,
+    /// `wbar^2`, kept to classify the regime exactly at rest.
+    pub wbar2: f64,
+}
+
+impl Coefficients {
+    /// The coefficients for validated groups (no failure mode: [`Groups`] rules out `A5 = 0`).
+    pub fn new(g: &Groups) -> Self {
+        let (al2, w2, k) = (g.alpha2(), g.wbar2(), g.kbar());
+        let a1 = 2.0 + w2 / al2;
+        let a2 = 1.0 + (1.0 + k - w2) / al2;
+        let a3 = (1.0 - 2.0 * w2) / al2;
+        let a4 = w2 / al2;
+        let a5 = (w2 - 1.0) / al2;
+        let h1 = a1 - a4 / a5;
+        let h2 = a2 - a4 * a1 / a5 + a3 * a3 / a5;
+        let h3 = a4 * a2 / a5;
+        let h4 = a4 * a4 / a5;
+        Self {
+            a1,
+            a2,
+            a3,
+            a4,
+            a5,
+            h1,
+            h2,
+            h3,
+            h4,
+            pstar: g.pstar(),
+            mu2: g.mu2(),
+            wbar2: w2,
+        }
+    }
+
+    /// The particular solution (uniform centrifugal expansion), Eq. 8: `z_p = H4/H3 = A4/A2`.
+    pub fn z_particular(&self) -> f64 {
+        self.a4 / self.a2
+    }
+
+    /// The characteristic cubic, Eq. 10: `Q^3 + H1 Q^2 + H2 Q - H3`.
+    pub fn cubic(&self, q: f64) -> f64 {
+        ((q + self.h1) * q + self.h2) * q - self.h3
+    }
+
+    /// Its derivative `3 Q^2 + 2 H1 Q + H2`.
+    pub fn cubic_derivative(&self, q: f64) -> f64 {
+        (3.0 * q + 2.0 * self.h1) * q + self.h2
+    }
+
+    /// The discriminant of the cubic (Eq. 10), a polynomial in `H1..H3`:
+    /// `H1^2 H2^2 - 4 H2^3 + 4 H1^3 H3 - 18 H1 H2 H3 - 27 H3^2`.
+    pub fn discriminant(&self) -> f64 {
+        cubic_discriminant(self.h1, self.h2, self.h3)
+    }
+
+    /// Which kind of roots the cubic has (see [`Regime`]).
+    pub fn regime(&self) -> Regime {
+        Regime::classify(self.wbar2, self.discriminant())
+    }
+
+    /// The modal stiffness of the complete ring for wavenumber `n` (MATH.md section 6):
+    /// `D(n) = n^4 - A1 n^2 + A2 + A3^2 n^2 / (A5 n^2 + A4)`, with `n` in floating point.
+    pub fn modal_stiffness(&self, n: f64) -> f64 {
+        let n2 = n * n;
+        n2 * n2 - self.a1 * n2 + self.a2 + self.a3 * self.a3 * n2 / (self.a5 * n2 + self.a4)
+    }
+
+    /// The tangential closure gap (MATH.md section 7): the integral of `psi'` around the ring,
+    /// from integrating the first of Eqs. 5a around the ring (delta included):
+    ///
+    /// ```text
+    /// A3 * (integral of psi') = 2 pi A4 + 2 P* - 2 z'''(pi) - A2 * (integral of z)
+    /// ```
+    ///
+    /// `integral_of_z` is the integral of `z` over `(-pi, pi)` and `z3_at_pi` is `z'''(pi)` of an
+    /// even solution with `z'(pi) = 0`. Zero for a single-valued ring; multiply by `a0` for the
+    /// length by which the tangential displacement fails to close. At `wbar^2 = 1/2` (`A3 = 0`)
+    /// the tangential equation decouples and the result is infinite.
+    pub fn closure_gap(&self, integral_of_z: f64, z3_at_pi: f64) -> f64 {
+        (2.0 * PI * self.a4 + 2.0 * self.pstar - 2.0 * z3_at_pi - self.a2 * integral_of_z) / self.a3
+    }
+}

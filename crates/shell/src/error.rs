@@ -1,0 +1,171 @@
+//! The typed error of model construction.
+
+use std::fmt;
+
+/// A model input, named in [`ModelError`] so that a caller (the command line, a test) can tell
+/// which value was rejected.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Parameter {
+    /// Band radius `a0`.
+    Radius,
+    /// Band thickness `h`.
+    Thickness,
+    /// Band width `b`.
+    Width,
+    /// Extension modulus `E` of the band.
+    Modulus,
+    /// Mass density `rho` of the band.
+    Density,
+    /// Foundation modulus `k` (force per unit area per unit radial deflection).
+    Foundation,
+    /// Spin speed `Omega`.
+    Speed,
+    /// Point load `P` (outward positive).
+    Load,
+    /// `alpha^2 = h^2 / (12 a0^2)`.
+    Alpha2,
+    /// `wbar^2 = Omega^2 a0^2 rho / E`.
+    Wbar2,
+    /// `kbar = k a0^2 / (E h)`.
+    Kbar,
+    /// `P* = 6 a0^2 P / (b E h^3)`.
+    Pstar,
+}
+
+impl Parameter {
+    /// The symbol and name used in messages, e.g. `"radius a0"`.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Parameter::Radius => "radius a0",
+            Parameter::Thickness => "thickness h",
+            Parameter::Width => "width b",
+            Parameter::Modulus => "extension modulus E",
+            Parameter::Density => "density rho",
+            Parameter::Foundation => "foundation modulus k",
+            Parameter::Speed => "speed Omega",
+            Parameter::Load => "load P",
+            Parameter::Alpha2 => "alpha^2",
+            Parameter::Wbar2 => "wbar^2",
+            Parameter::Kbar => "kbar",
+            Parameter::Pstar => "P*",
+        }
+    }
+}
+
+impl fmt::Display for Parameter {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.describe())
+    }
+}
+
+/// Why a model could not be built. Every variant names the parameter, the value as given (with
+/// its unit, empty for dimensionless groups) and the constraint it broke.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// The value is NaN or infinite.
+    #[error("{parameter} = {value} {unit}: must be finite")]
+    NonFinite {
+        /// Which input.
+        parameter: Parameter,
+        /// The value given.
+        value: f64,
+        /// Its unit as given.
+        unit: &'static str,
+    },
+    /// The value must be strictly positive.
+    #[error("{parameter} = {value} {unit}: must be > 0")]
+    NotPositive {
+        /// Which input.
+        parameter: Parameter,
+        /// The value given.
+        value: f64,
+        /// Its unit as given.
+        unit: &'static str,
+    },
+    /// The value must not be negative.
+    #[error("{parameter} = {value} {unit}: must be >= 0")]
+    Negative {
+        /// Which input.
+        parameter: Parameter,
+        /// The value given.
+        value: f64,
+        /// Its unit as given.
+        unit: &'static str,
+    },
+    /// `wbar^2 >= 1`: the band moves at or above its membrane wave speed, outside the model.
+    #[error(
+        "wbar^2 = Omega^2 a0^2 rho / E = {wbar2}: must be < 1 (at wbar^2 = 1 the band moves at \
+         its membrane wave speed; the model does not apply)"
+    )]
+    MembraneSpeed {
+        /// The value of `wbar^2`.
+        wbar2: f64,
+    },
+}
+
+impl ModelError {
+    /// The parameter this error is about.
+    pub fn parameter(&self) -> Parameter {
+        match self {
+            ModelError::NonFinite { parameter, .. }
+            | ModelError::NotPositive { parameter, .. }
+            | ModelError::Negative { parameter, .. } => *parameter,
+            ModelError::MembraneSpeed { .. } => Parameter::Wbar2,
+        }
+    }
+}
+
+/// Checks that `value` is finite and `> 0`.
+pub(crate) fn positive(
+    parameter: Parameter,
+    value: f64,
+    unit: &'static str,
+) -> Result<f64, ModelError> {
+    finite(parameter, value, unit)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::NotPositive {
+            parameter,
+            value,
+            unit,
+        })
+    }
+}
+
+/// Checks that `value` is finite and `>= 0`.
+pub(crate) fn non_negative(
+    parameter: Parameter,
+    value: f64,
+    unit: &'static str,
+) -> Result<f64, ModelError> {
+    finite(parameter, value, unit)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::Negative {
+            parameter,
+            value,
+            unit,
+        })
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(
+    parameter: Parameter,
+    value: f64,
+    unit: &'static str,
+) -> Result<f64, ModelError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ModelError::NonFinite {
+            parameter,
+            value,
+            unit,
+        })
+    }
+}

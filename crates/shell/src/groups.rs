@@ -1,0 +1,82 @@
+//! The dimensionless groups that fix the problem.
+
+use crate::error::{finite, non_negative, positive, ModelError, Parameter};
+use serde::Serialize;
+
+/// The four dimensionless groups of Dodge (1965), Eqs. 1, 5 and 13 (corrected, MATH.md section 1):
+///
+/// ```text
+/// alpha^2 = h^2 / (12 a0^2)      wbar^2 = Omega^2 a0^2 rho / E
+/// kbar    = k a0^2 / (E h)        P*     = 6 a0^2 P / (b E h^3)
+/// ```
+///
+/// Validated on construction: `alpha^2 > 0`, `0 <= wbar^2 < 1`, `kbar > 0`, `P*` finite (any
+/// sign; inward loads are negative).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Groups {
+    alpha2: f64,
+    wbar2: f64,
+    kbar: f64,
+    pstar: f64,
+}
+
+impl Groups {
+    /// Validates and bundles the groups.
+    ///
+    /// # Errors
+    /// [`ModelError::NonFinite`], [`ModelError::NotPositive`] (`alpha^2`, `kbar`),
+    /// [`ModelError::Negative`] (`wbar^2`) or [`ModelError::MembraneSpeed`] (`wbar^2 >= 1`).
+    pub fn new(alpha2: f64, wbar2: f64, kbar: f64, pstar: f64) -> Result<Self, ModelError> {
+        let alpha2 = positive(Parameter::Alpha2, alpha2, "")?;
+        let wbar2 = non_negative(Parameter::Wbar2, wbar2, "")?;
+        if wbar2 >= 1.0 {
+            return Err(ModelError::MembraneSpeed { wbar2 });
+        }
+        let kbar = positive(Parameter::Kbar, kbar, "")?;
+        let pstar = finite(Parameter::Pstar, pstar, "")?;
+        Ok(Self {
+            alpha2,
+            wbar2,
+            kbar,
+            pstar,
+        })
+    }
+
+    /// `alpha^2 = h^2 / (12 a0^2)`.
+    pub fn alpha2(&self) -> f64 {
+        self.alpha2
+    }
+    /// `wbar^2 = Omega^2 a0^2 rho / E`.
+    pub fn wbar2(&self) -> f64 {
+        self.wbar2
+    }
+    /// `kbar = k a0^2 / (E h)`.
+    pub fn kbar(&self) -> f64 {
+        self.kbar
+    }
+    /// `P* = 6 a0^2 P / (b E h^3)`.
+    pub fn pstar(&self) -> f64 {
+        self.pstar
+    }
+
+    /// The same ring and speed under another load.
+    ///
+    /// # Errors
+    /// [`ModelError::NonFinite`] if `pstar` is not finite.
+    pub fn with_pstar(&self, pstar: f64) -> Result<Self, ModelError> {
+        Self::new(self.alpha2, self.wbar2, self.kbar, pstar)
+    }
+
+    /// The same ring and load at another speed.
+    ///
+    /// # Errors
+    /// As [`Groups::new`] for `wbar2`.
+    pub fn with_wbar2(&self, wbar2: f64) -> Result<Self, ModelError> {
+        Self::new(self.alpha2, wbar2, self.kbar, self.pstar)
+    }
+
+    /// `mu^2 = wbar^2 / (1 - wbar^2)` (MATH.md section 3).
+    pub fn mu2(&self) -> f64 {
+        self.wbar2 / (1.0 - self.wbar2)
+    }
+}

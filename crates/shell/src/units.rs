@@ -1,0 +1,19 @@
+//! Exact conversions between the paper's inch-pound-second units and SI.
+//!
+//! The model works in SI internally. All factors are exact by definition (international inch and
+//! pound-force).
+
+/// Metres per inch.
+pub const M_PER_IN: f64 = 0.0254;
+/// Newtons per pound-force.
+pub const N_PER_LBF: f64 = 4.448_221_615_260_5;
+/// Pascals per psi (lbf/in^2).
+pub const PA_PER_PSI: f64 = N_PER_LBF / (M_PER_IN * M_PER_IN);
+/// N/m^3 per lbf/in^3 (foundation modulus).
+pub const N_M3_PER_LB_IN3: f64 = N_PER_LBF / (M_PER_IN * M_PER_IN * M_PER_IN);
+/// kg/m^3 per lbf s^2/in^4 (mass density in the paper's units).
+pub const KG_M3_PER_LB_S2_IN4: f64 = N_PER_LBF / (M_PER_IN * M_PER_IN * M_PER_IN * M_PER_IN);
+/// N/m per lbf/in (stiffness).
+pub const N_M_PER_LB_IN: f64 = N_PER_LBF / M_PER_IN;
+/// rad/s per rpm.
+pub const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
