@@ -1,1 +1,97 @@
-//! placeholder
+//! # bvp: collocation for mixed-order, multipoint boundary-value problems
+//!
+//! Solves systems of ordinary differential equations of mixed order
+//!
+//! ```text
+//! u_i^(m_i)(x) = f_i(x, z(u)(x), p),   i = 0..n,   z(u) = (u_0, u_0', ..., u_0^(m_0-1), u_1, ...)
+//! ```
+//!
+//! on `[a, b]` split at interface points into regions, subject to `sum m_i` conditions per region
+//! plus one per unknown parameter `p`, written as residuals `g(Y, p) = 0` of the state at the ends
+//! of every region (both one-sided limits at an interface). Separated, non-separated, periodic and
+//! jump conditions are all of this form.
+//!
+//! ## Method
+//! Collocation at `k` Gauss–Legendre points per subinterval (`1 <= k <= 7`), collocating each
+//! equation at its own order without reduction to a first-order system, as in COLSYS/COLNEW
+//! (Ascher, Christiansen and Russell). The solution is a piecewise polynomial of degree
+//! `k + m_i - 1`; its error is `O(h^(k + m_i - j))` in `u_i^(j)` and `O(h^(2k))` at mesh points.
+//! Local unknowns are condensed per subinterval, leaving a sparse block system in the mesh
+//! states that is factored by faer's sparse LU with partial pivoting; the symbolic analysis is
+//! reused across Newton steps on a mesh. Newton is damped with Deuflhard's affine-invariant
+//! monotonicity test; a problem declared linear is solved in one step. The error is estimated by
+//! mesh halving, per component and derivative, and the mesh is chosen by equidistributing it.
+//!
+//! ## Main types
+//! - [`OdeSystem`] (or [`FnSystem`] for closures): orders, `f`, optional Jacobian.
+//! - [`Conditions`]: [`LinearConditions`] as sparse rows, or any residual ([`FnConditions`]).
+//! - [`Domain`] with interfaces, [`Problem`], [`SolverOptions`], [`Start`] for warm starts.
+//! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; [`Diagnostics`].
+//! - [`BvpError`]: every failure, typed, carrying its values.
+//!
+//! ## Example: a fourth-order beam
+//! `u'''' = 1` on `[0, 1]`, clamped at both ends; exact `u = x^2 (1 - x)^2 / 24`.
+//!
+//! ```
+//! use bvp::*;
+//! let beam = FnSystem::new(vec![4], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = 1.0).linear();
+//! let clamp = |e: Endpoint| vec![
+//!     (vec![Term::new(e, 0, 0, 1.0)], 0.0),
+//!     (vec![Term::new(e, 0, 1, 1.0)], 0.0),
+//! ];
+//! let mut bc = LinearConditions::new();
+//! for (terms, rhs) in clamp(Endpoint::start(0)).into_iter().chain(clamp(Endpoint::end(0))) {
+//!     bc = bc.row(terms, rhs);
+//! }
+//! let problem = Problem::new(beam, bc, Domain::interval(0.0, 1.0)?)?;
+//! let sol = solve(&problem, &SolverOptions::default().with_tolerance(1e-10)?)?;
+//! let exact = |x: f64| x * x * (1.0 - x) * (1.0 - x) / 24.0;
+//! assert!((sol.value(0.3, 0, 0)? - exact(0.3)).abs() < 1e-12);
+//! println!("{} subintervals, error estimate {:e}", sol.diagnostics().intervals, sol.diagnostics().scaled_error_estimate);
+//! # Ok::<(), BvpError>(())
+//! ```
+//!
+//! ## Limitations
+//! - Conditions act at region ends only (interior points are interfaces: add a breakpoint).
+//! - Singular problems (e.g. a coefficient blowing up at an end) are not treated specially.
+//! - `k <= 7`; tolerances below about `1e-14` relative are refused.
+//!
+//! ## References
+//! - U. Ascher, J. Christiansen, R. D. Russell, *A collocation solver for mixed order systems of
+//!   boundary value problems*, Math. Comp. 33 (1979) 659–679; and *Collocation software for
+//!   boundary-value ODEs*, ACM TOMS 7 (1981) 209–222 (COLSYS).
+//! - G. Bader, U. Ascher, *A new basis implementation for a mixed order boundary value ODE solver*,
+//!   SIAM J. Sci. Stat. Comput. 8 (1987) 483–500 (COLNEW).
+//! - C. de Boor, B. Swartz, *Collocation at Gaussian points*, SIAM J. Numer. Anal. 10 (1973).
+//! - P. Deuflhard, *Newton Methods for Nonlinear Problems*, Springer (2004), ch. 8.
+//! - N. J. Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd ed., SIAM (2002), §15.3.
+
+#![warn(missing_docs)]
+
+mod basis;
+mod conditions;
+mod dense_lu;
+mod diagnostics;
+mod discrete;
+mod error;
+mod estimate;
+mod global;
+mod jacobian;
+mod layout;
+mod local;
+mod mesh;
+mod options;
+mod problem;
+mod solution;
+mod solver;
+
+pub use basis::Basis;
+pub use conditions::{Conditions, EndValues, Endpoint, FnConditions, LinearConditions, Side, Term};
+pub use dense_lu::{SmallLu, ZeroPivot};
+pub use diagnostics::Diagnostics;
+pub use error::{BvpError, Singularity};
+pub use mesh::Mesh;
+pub use options::SolverOptions;
+pub use problem::{Domain, FnSystem, OdeSystem, Problem};
+pub use solution::Solution;
+pub use solver::{solve, solve_from, Start, StateGuess};

@@ -1,0 +1,185 @@
+//! Collocation points and the local polynomial basis (COLNEW's "basis functions" part).
+//!
+//! On a subinterval `[x_l, x_l + h]` with `t = (x - x_l) / h`, component `i` of order `m_i` is
+//!
+//! ```text
+//! u_i^(j)(x) = sum_{p < m_i - j} z_{i, j+p} (h t)^p / p!  +  h^(m_i - j) sum_s w_{s,i} J_{m_i - j}(t, s)
+//! ```
+//!
+//! where `z` is the state at `x_l`, `w_{s,i} = u_i^(m_i)` at the collocation point `t_s`, and
+//! `J_q(t, s)` is the `q`-fold integral from 0 of the Lagrange polynomial `L_s` on the `k` Gauss
+//! points. This is the monomial-plus-Runge–Kutta representation of Ascher, Christiansen and
+//! Russell (COLSYS, 1981), which collocates an `m`-th order equation directly.
+
+/// Gauss–Legendre points on `[0, 1]` and the Lagrange basis on them.
+#[derive(Debug, Clone)]
+pub struct Basis {
+    k: usize,
+    points: Vec<f64>,
+    weights: Vec<f64>,
+    /// `coef[s][i]`: coefficient of `t^i` in `L_s(t)`.
+    coef: Vec<Vec<f64>>,
+}
+
+impl Basis {
+    /// The basis with `k` Gauss–Legendre points, `1 <= k <= 10`.
+    pub fn gauss(k: usize) -> Self {
+        let (points, weights) = gauss_legendre_unit(k);
+        let coef = (0..k).map(|s| lagrange_coefficients(&points, s)).collect();
+        Self {
+            k,
+            points,
+            weights,
+            coef,
+        }
+    }
+
+    /// Number of collocation points per subinterval.
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// Collocation points in `(0, 1)`, increasing.
+    pub fn points(&self) -> &[f64] {
+        &self.points
+    }
+
+    /// Gauss quadrature weights on `[0, 1]` (summing to 1).
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// `J_q(t, s)`: the `q`-fold integral from 0 of `L_s`, at `t`. `q = 0` gives `L_s(t)`.
+    pub fn integral(&self, q: usize, t: f64, s: usize) -> f64 {
+        // L_s(t) = sum_i a_i t^i  =>  J_q(t) = sum_i a_i t^(i+q) i! / (i+q)!.
+        let mut acc = 0.0;
+        for (i, &a) in self.coef[s].iter().enumerate().rev() {
+            let mut factor = 1.0;
+            for r in 1..=q {
+                factor /= (i + r) as f64;
+            }
+            acc = acc * t + a * factor;
+        }
+        acc * t.powi(q as i32)
+    }
+
+    /// `L_s^(d)(t)`: the `d`-th derivative of the Lagrange polynomial `L_s` at `t`.
+    pub fn lagrange_derivative(&self, d: usize, t: f64, s: usize) -> f64 {
+        let c = &self.coef[s];
+        let mut acc = 0.0;
+        for i in (d..c.len()).rev() {
+            let mut falling = 1.0;
+            for r in 0..d {
+                falling *= (i - r) as f64;
+            }
+            acc = acc * t + c[i] * falling;
+        }
+        acc
+    }
+}
+
+/// `t^p / p!`.
+pub(crate) fn taylor(t: f64, p: usize) -> f64 {
+    let mut v = 1.0;
+    for r in 1..=p {
+        v *= t / r as f64;
+    }
+    v
+}
+
+/// Gauss–Legendre nodes and weights on `[0, 1]`, by Newton's method on `P_k`.
+fn gauss_legendre_unit(k: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut nodes = vec![0.0; k];
+    let mut weights = vec![0.0; k];
+    for i in 0..k {
+        // Chebyshev-like first guess for the i-th root of P_k on [-1, 1], descending.
+        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (k as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (p, d) = legendre(k, x);
+            dp = d;
+            let dx = p / d;
+            x -= dx;
+            if dx.abs() < 1e-16 {
+                break;
+            }
+        }
+        let (_, d) = legendre(k, x);
+        if d.is_finite() {
+            dp = d;
+        }
+        nodes[k - 1 - i] = 0.5 * (1.0 + x);
+        weights[k - 1 - i] = 1.0 / ((1.0 - x * x) * dp * dp);
+    }
+    (nodes, weights)
+}
+
+/// `P_k(x)` and `P_k'(x)` by the three-term recurrence.
+fn legendre(k: usize, x: f64) -> (f64, f64) {
+    let (mut p0, mut p1) = (1.0, x);
+    if k == 0 {
+        return (1.0, 0.0);
+    }
+    for n in 2..=k {
+        let nf = n as f64;
+        let p2 = ((2.0 * nf - 1.0) * x * p1 - (nf - 1.0) * p0) / nf;
+        p0 = p1;
+        p1 = p2;
+    }
+    let d = k as f64 * (x * p1 - p0) / (x * x - 1.0);
+    (p1, d)
+}
+
+/// Monomial coefficients of the Lagrange polynomial that is 1 at `points[s]`, 0 at the others.
+fn lagrange_coefficients(points: &[f64], s: usize) -> Vec<f64> {
+    let mut c = vec![1.0];
+    let mut denom = 1.0;
+    for (j, &pj) in points.iter().enumerate() {
+        if j == s {
+            continue;
+        }
+        // multiply by (t - pj)
+        let mut next = vec![0.0; c.len() + 1];
+        for (i, &ci) in c.iter().enumerate() {
+            next[i + 1] += ci;
+            next[i] -= pj * ci;
+        }
+        c = next;
+        denom *= points[s] - pj;
+    }
+    c.iter().map(|v| v / denom).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_rule_integrates_degree_2k_minus_1_exactly() {
+        for k in 1..=8 {
+            let b = Basis::gauss(k);
+            for deg in 0..(2 * k) {
+                let q: f64 = b
+                    .points()
+                    .iter()
+                    .zip(b.weights())
+                    .map(|(t, w)| w * t.powi(deg as i32))
+                    .sum();
+                assert!((q - 1.0 / (deg as f64 + 1.0)).abs() < 1e-14, "k={k} deg={deg}");
+            }
+        }
+    }
+
+    #[test]
+    fn lagrange_basis_is_cardinal_and_integrals_match_quadrature() {
+        let b = Basis::gauss(5);
+        for s in 0..5 {
+            for (r, &t) in b.points().iter().enumerate() {
+                let v = b.integral(0, t, s);
+                assert!((v - if r == s { 1.0 } else { 0.0 }).abs() < 1e-13);
+            }
+            // J_1(1, s) equals the quadrature weight.
+            assert!((b.integral(1, 1.0, s) - b.weights()[s]).abs() < 1e-14);
+        }
+    }
+}

@@ -1,0 +1,279 @@
+//! Conditions `g(Y, p) = 0` on the solution at region ends.
+//!
+//! `Y` holds the state (each component and its derivatives below its order) at both ends of
+//! every region. At an interface `c` between regions `r - 1` and `r`, `Endpoint::end(r - 1)` is the
+//! left limit `c-` and `Endpoint::start(r)` the right limit `c+`, so jumps, separated, periodic
+//! and general non-separated conditions are all residuals of `Y`.
+
+use crate::error::BvpError;
+
+/// Which end of a region.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Side {
+    /// The region's left end (the right limit at an interface).
+    Start,
+    /// The region's right end (the left limit at an interface).
+    End,
+}
+
+/// One end of one region.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct Endpoint {
+    /// Region index.
+    pub region: usize,
+    /// Which end.
+    pub side: Side,
+}
+
+impl Endpoint {
+    /// The left end of region `r`.
+    pub fn start(region: usize) -> Self {
+        Self {
+            region,
+            side: Side::Start,
+        }
+    }
+
+    /// The right end of region `r`.
+    pub fn end(region: usize) -> Self {
+        Self {
+            region,
+            side: Side::End,
+        }
+    }
+
+    /// Position of this end in the stacked `Y`.
+    pub(crate) fn slot(&self) -> usize {
+        2 * self.region + usize::from(self.side == Side::End)
+    }
+}
+
+/// Read access to the stacked end states `Y`.
+#[derive(Debug, Clone, Copy)]
+pub struct EndValues<'a> {
+    values: &'a [f64],
+    offsets: &'a [usize],
+    mstar: usize,
+}
+
+impl<'a> EndValues<'a> {
+    pub(crate) fn new(values: &'a [f64], offsets: &'a [usize], mstar: usize) -> Self {
+        Self {
+            values,
+            offsets,
+            mstar,
+        }
+    }
+
+    /// `u_component^(derivative)` at `at` (derivative below the component's order).
+    pub fn get(&self, at: Endpoint, component: usize, derivative: usize) -> f64 {
+        self.values[self.index(at, component, derivative)]
+    }
+
+    /// Index of that value in the flat `Y` (and in a Jacobian row of `dg/dY`).
+    pub fn index(&self, at: Endpoint, component: usize, derivative: usize) -> usize {
+        at.slot() * self.mstar + self.offsets[component] + derivative
+    }
+
+    /// The whole flat `Y`: `2 * regions` states of `m*` entries, region by region, start then end.
+    pub fn as_slice(&self) -> &[f64] {
+        self.values
+    }
+}
+
+/// The conditions of a problem.
+///
+/// Only [`count`](Conditions::count) and [`residual`](Conditions::residual) are required;
+/// without [`jacobian`](Conditions::jacobian) the solver uses finite differences.
+pub trait Conditions {
+    /// Number of scalar conditions: `regions * m* + parameters`.
+    fn count(&self) -> usize;
+
+    /// Writes `g(Y, p)` into `g`.
+    fn residual(&self, y: &EndValues<'_>, p: &[f64], g: &mut [f64]);
+
+    /// Writes `dg/dY` (row-major, `count x Y.len()`) and `dg/dp` (`count x np`), zeroed on entry,
+    /// and returns `true`; or `false` (the default) for finite differences.
+    fn jacobian(&self, _y: &EndValues<'_>, _p: &[f64], _dgdy: &mut [f64], _dgdp: &mut [f64]) -> bool {
+        false
+    }
+
+    /// Checks the conditions against the problem's orders, regions and parameter count before
+    /// anything is evaluated. The default accepts everything.
+    fn check(&self, _orders: &[usize], _regions: usize, _parameters: usize) -> Result<(), BvpError> {
+        Ok(())
+    }
+}
+
+/// One term `coefficient * u_component^(derivative)(at)` of a linear condition.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Term {
+    /// Where.
+    pub at: Endpoint,
+    /// Which component.
+    pub component: usize,
+    /// Which derivative (below the component's order).
+    pub derivative: usize,
+    /// Its coefficient.
+    pub coefficient: f64,
+}
+
+impl Term {
+    /// `coefficient * u_component^(derivative)(at)`.
+    pub fn new(at: Endpoint, component: usize, derivative: usize, coefficient: f64) -> Self {
+        Self {
+            at,
+            component,
+            derivative,
+            coefficient,
+        }
+    }
+}
+
+/// Linear conditions `sum_terms c * u^(j)(end) + sum_q d_q p_q = rhs`, one row each, given as
+/// sparse rows (the matrix form of the conditions).
+///
+/// ```
+/// use bvp::{Endpoint, LinearConditions, Term};
+/// // u(a) = 1 and the periodic condition u'(a) = u'(b) on one region:
+/// let bc = LinearConditions::new()
+///     .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 1.0)
+///     .row(vec![Term::new(Endpoint::start(0), 0, 1, 1.0), Term::new(Endpoint::end(0), 0, 1, -1.0)], 0.0);
+/// assert_eq!(bvp::Conditions::count(&bc), 2);
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct LinearConditions {
+    rows: Vec<LinearRow>,
+}
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+struct LinearRow {
+    terms: Vec<Term>,
+    parameter_terms: Vec<(usize, f64)>,
+    rhs: f64,
+}
+
+impl LinearConditions {
+    /// No conditions yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds the row `sum terms = rhs`.
+    pub fn row(mut self, terms: Vec<Term>, rhs: f64) -> Self {
+        self.rows.push(LinearRow {
+            terms,
+            parameter_terms: Vec::new(),
+            rhs,
+        });
+        self
+    }
+
+    /// Adds the row `sum terms + sum d_q p_q = rhs`.
+    pub fn row_with_parameters(mut self, terms: Vec<Term>, parameter_terms: Vec<(usize, f64)>, rhs: f64) -> Self {
+        self.rows.push(LinearRow {
+            terms,
+            parameter_terms,
+            rhs,
+        });
+        self
+    }
+
+    /// Adds every row of `other`.
+    pub fn extend(mut self, other: LinearConditions) -> Self {
+        self.rows.extend(other.rows);
+        self
+    }
+}
+
+impl Conditions for LinearConditions {
+    fn count(&self) -> usize {
+        self.rows.len()
+    }
+
+    fn check(&self, orders: &[usize], regions: usize, parameters: usize) -> Result<(), BvpError> {
+        for row in &self.rows {
+            for t in &row.terms {
+                if t.at.region >= regions {
+                    return Err(BvpError::DimensionMismatch { what: "condition term region (below the region count)", expected: regions, got: t.at.region });
+                }
+                let Some(&m) = orders.get(t.component) else {
+                    return Err(BvpError::DimensionMismatch { what: "condition term component (below the component count)", expected: orders.len(), got: t.component });
+                };
+                if t.derivative >= m {
+                    return Err(BvpError::DimensionMismatch { what: "condition term derivative (below the component's order)", expected: m, got: t.derivative });
+                }
+                if !t.coefficient.is_finite() {
+                    return Err(BvpError::InvalidInput { name: "condition coefficient", value: t.coefficient, constraint: "finite" });
+                }
+            }
+            for &(q, d) in &row.parameter_terms {
+                if q >= parameters {
+                    return Err(BvpError::DimensionMismatch { what: "condition parameter index (below the parameter count)", expected: parameters, got: q });
+                }
+                if !d.is_finite() {
+                    return Err(BvpError::InvalidInput { name: "condition coefficient", value: d, constraint: "finite" });
+                }
+            }
+            if !row.rhs.is_finite() {
+                return Err(BvpError::InvalidInput { name: "condition right-hand side", value: row.rhs, constraint: "finite" });
+            }
+        }
+        Ok(())
+    }
+
+    fn residual(&self, y: &EndValues<'_>, p: &[f64], g: &mut [f64]) {
+        for (gi, row) in g.iter_mut().zip(&self.rows) {
+            let mut v = -row.rhs;
+            for t in &row.terms {
+                v += t.coefficient * y.get(t.at, t.component, t.derivative);
+            }
+            for &(q, d) in &row.parameter_terms {
+                v += d * p[q];
+            }
+            *gi = v;
+        }
+    }
+
+    fn jacobian(&self, y: &EndValues<'_>, _p: &[f64], dgdy: &mut [f64], dgdp: &mut [f64]) -> bool {
+        let ny = y.as_slice().len();
+        let np = if self.rows.is_empty() { 0 } else { dgdp.len() / self.rows.len() };
+        for (i, row) in self.rows.iter().enumerate() {
+            for t in &row.terms {
+                dgdy[i * ny + y.index(t.at, t.component, t.derivative)] += t.coefficient;
+            }
+            for &(q, d) in &row.parameter_terms {
+                dgdp[i * np + q] += d;
+            }
+        }
+        true
+    }
+}
+
+/// Conditions given by a closure `g(Y, p)` (finite-difference Jacobian).
+pub struct FnConditions<G> {
+    count: usize,
+    residual: G,
+}
+
+impl<G> FnConditions<G>
+where
+    G: Fn(&EndValues<'_>, &[f64], &mut [f64]),
+{
+    /// `count` conditions computed by `residual`.
+    pub fn new(count: usize, residual: G) -> Self {
+        Self { count, residual }
+    }
+}
+
+impl<G> Conditions for FnConditions<G>
+where
+    G: Fn(&EndValues<'_>, &[f64], &mut [f64]),
+{
+    fn count(&self) -> usize {
+        self.count
+    }
+    fn residual(&self, y: &EndValues<'_>, p: &[f64], g: &mut [f64]) {
+        (self.residual)(y, p, g)
+    }
+}

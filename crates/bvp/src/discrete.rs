@@ -1,0 +1,384 @@
+//! The collocation equations on one mesh and damped Newton on them (COLNEW's `lsyslv`/`contrl`
+//! inner loop).
+//!
+//! Newton uses Deuflhard's natural monotonicity test: a step `lambda dx` is accepted when the
+//! simplified correction at the trial point, computed with the same factorization, is smaller
+//! than `(1 - lambda/4) |dx|` in the scaled norm. The test is affine invariant: it does not depend
+//! on how the equations are scaled. A problem declared linear takes exactly one full step.
+
+use crate::conditions::{Conditions, EndValues};
+use crate::error::BvpError;
+use crate::global::GlobalSystem;
+use crate::jacobian::conditions_jacobian;
+use crate::layout::Layout;
+use crate::local::{linearize, recover_local, refresh_residual, Interval, LocalBlock, Scratch};
+use crate::mesh::Mesh;
+use crate::problem::{OdeSystem, Problem};
+
+/// What Newton reports on success.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct NewtonReport {
+    pub iterations: usize,
+    pub residual: f64,
+}
+
+/// Unknowns and condensed blocks on one mesh.
+pub(crate) struct Discrete<'a> {
+    pub lay: &'a Layout,
+    pub mesh: Mesh,
+    pub intervals: Vec<Interval>,
+    /// Start of each region's states in `z`.
+    pub region_state: Vec<usize>,
+    pub z: Vec<f64>,
+    pub w: Vec<f64>,
+    pub p: Vec<f64>,
+    blocks: Vec<LocalBlock>,
+    scratch: Scratch,
+    global: Option<GlobalSystem>,
+    y: Vec<f64>,
+    g: Vec<f64>,
+    dgdy: Vec<f64>,
+    dgdp: Vec<f64>,
+    cond_pattern: Vec<(usize, usize)>,
+    rhs: Vec<f64>,
+}
+
+impl<'a> Discrete<'a> {
+    /// Zero unknowns on `mesh`, parameters `p`.
+    pub fn new(lay: &'a Layout, mesh: Mesh, p: Vec<f64>) -> Self {
+        let mstar = lay.mstar;
+        let mut intervals = Vec::with_capacity(mesh.intervals());
+        let mut region_state = Vec::with_capacity(mesh.region_count());
+        let mut state = 0;
+        for r in 0..mesh.region_count() {
+            region_state.push(state);
+            for win in mesh.points(r).windows(2) {
+                intervals.push(Interval {
+                    region: r,
+                    x: win[0],
+                    h: win[1] - win[0],
+                    state,
+                });
+                state += mstar;
+            }
+            state += mstar;
+        }
+        let nint = intervals.len();
+        Self {
+            lay,
+            mesh,
+            intervals,
+            region_state,
+            z: vec![0.0; state],
+            w: vec![0.0; nint * lay.local()],
+            p,
+            blocks: vec![LocalBlock::default(); nint],
+            scratch: Scratch::default(),
+            global: None,
+            y: Vec::new(),
+            g: Vec::new(),
+            dgdy: Vec::new(),
+            dgdp: Vec::new(),
+            cond_pattern: Vec::new(),
+            rhs: Vec::new(),
+        }
+    }
+
+    fn unknowns(&self) -> usize {
+        self.z.len() + self.lay.np
+    }
+
+    /// Stacked end states `Y` of the current iterate into `self.y`.
+    fn gather_ends(&mut self) {
+        let mstar = self.lay.mstar;
+        self.y.clear();
+        for r in 0..self.mesh.region_count() {
+            let first = self.region_state[r];
+            let last = first + self.mesh.intervals_in(r) * mstar;
+            self.y.extend_from_slice(&self.z[first..first + mstar]);
+            self.y.extend_from_slice(&self.z[last..last + mstar]);
+        }
+    }
+
+    /// Global column of `Y` entry `c`.
+    fn y_column(&self, c: usize) -> usize {
+        let mstar = self.lay.mstar;
+        let slot = c / mstar;
+        let r = slot / 2;
+        let first = self.region_state[r];
+        let base = if slot % 2 == 0 { first } else { first + self.mesh.intervals_in(r) * mstar };
+        base + c % mstar
+    }
+
+    fn conditions_residual<C: Conditions>(&mut self, cond: &C) -> Result<f64, BvpError> {
+        self.gather_ends();
+        self.g.clear();
+        self.g.resize(cond.count(), 0.0);
+        cond.residual(&EndValues::new(&self.y, &self.lay.offsets, self.lay.mstar), &self.p, &mut self.g);
+        if self.g.iter().any(|v| !v.is_finite()) {
+            return Err(BvpError::NonFinite {
+                function: "conditions",
+                x: self.mesh.points(0)[0],
+                region: 0,
+            });
+        }
+        Ok(self.g.iter().fold(0.0f64, |a, v| a.max(v.abs())))
+    }
+
+    /// Linearise everything at the current iterate and factor. Returns the residual max-norm.
+    fn linearize_all<S: OdeSystem, C: Conditions>(&mut self, prob: &Problem<S, C>) -> Result<f64, BvpError> {
+        let lay = self.lay;
+        let (mstar, np, kn) = (lay.mstar, lay.np, lay.local());
+        let mut res: f64 = 0.0;
+        for (q, iv) in self.intervals.iter().enumerate() {
+            let zl = &self.z[iv.state..iv.state + mstar];
+            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
+            let w = &self.w[q * kn..(q + 1) * kn];
+            let lr = linearize(&prob.system, lay, iv, zl, zr, w, &self.p, &mut self.blocks[q], &mut self.scratch)
+                .map_err(|e| with_intervals(e, self.intervals.len()))?;
+            res = res.max(lr.collocation).max(lr.continuity);
+        }
+        res = res.max(self.conditions_residual(&prob.conditions)?);
+        let (mut dgdy, mut dgdp) = (std::mem::take(&mut self.dgdy), std::mem::take(&mut self.dgdp));
+        conditions_jacobian(&prob.conditions, &self.y, &lay.offsets, mstar, &self.p, &self.g, &mut dgdy, &mut dgdp, self.mesh.points(0)[0])?;
+        self.dgdy = dgdy;
+        self.dgdp = dgdp;
+
+        // Pattern of the condition rows (nonzeros only), then the fixed continuity part.
+        let nc = self.g.len();
+        let ny = self.y.len();
+        let nz = self.z.len();
+        let mut pattern = Vec::new();
+        for i in 0..nc {
+            for c in 0..ny {
+                if self.dgdy[i * ny + c] != 0.0 {
+                    pattern.push((i, self.y_column(c)));
+                }
+            }
+            for q in 0..np {
+                if self.dgdp[i * np + q] != 0.0 {
+                    pattern.push((i, nz + q));
+                }
+            }
+        }
+        // Conditions that touch the same end value twice (e.g. two rows) are fine; the same
+        // (row, column) twice cannot occur because Y entries map to distinct columns.
+        if self.global.is_none() || pattern != self.cond_pattern {
+            let mut entries = pattern.clone();
+            for (q, iv) in self.intervals.iter().enumerate() {
+                let row0 = nc + q * mstar;
+                for r in 0..mstar {
+                    for c in 0..mstar {
+                        entries.push((row0 + r, iv.state + c));
+                    }
+                    entries.push((row0 + r, iv.state + mstar + r));
+                    for c in 0..np {
+                        entries.push((row0 + r, nz + c));
+                    }
+                }
+            }
+            self.global = Some(GlobalSystem::new(self.unknowns(), entries));
+            self.cond_pattern = pattern;
+        }
+        let Some(global) = self.global.as_mut() else {
+            return Err(BvpError::SingularSystem {
+                kind: crate::error::Singularity::ZeroPivot { index: 0 },
+                intervals: self.intervals.len(),
+            });
+        };
+        let vals = &mut global.values;
+        let mut e = 0;
+        for i in 0..nc {
+            for c in 0..ny {
+                let v = self.dgdy[i * ny + c];
+                if v != 0.0 {
+                    vals[e] = v;
+                    e += 1;
+                }
+            }
+            for q in 0..np {
+                let v = self.dgdp[i * np + q];
+                if v != 0.0 {
+                    vals[e] = v;
+                    e += 1;
+                }
+            }
+        }
+        for b in &self.blocks {
+            for r in 0..mstar {
+                for c in 0..mstar {
+                    vals[e] = -b.gamma[r * mstar + c];
+                    e += 1;
+                }
+                vals[e] = 1.0;
+                e += 1;
+                for c in 0..np {
+                    vals[e] = b.pi[r * np + c];
+                    e += 1;
+                }
+            }
+        }
+        global.factor().map_err(|err| with_intervals(err, self.intervals.len()))?;
+        Ok(res)
+    }
+
+    /// Right-hand side `[-g; crhs_0; crhs_1; ...]` from the current blocks.
+    fn fill_rhs(&mut self) {
+        self.rhs.clear();
+        self.rhs.extend(self.g.iter().map(|v| -v));
+        for b in &self.blocks {
+            self.rhs.extend_from_slice(&b.crhs);
+        }
+    }
+
+    /// Solve for the correction of the current right-hand side; returns `(dz ++ dp, dw)`.
+    fn correction(&mut self) -> Result<(Vec<f64>, Vec<f64>), BvpError> {
+        self.fill_rhs();
+        let mut d = std::mem::take(&mut self.rhs);
+        let global = self.global.as_ref().ok_or(BvpError::SingularSystem {
+            kind: crate::error::Singularity::ZeroPivot { index: 0 },
+            intervals: self.intervals.len(),
+        })?;
+        global.solve(&mut d).map_err(|e| with_intervals(e, self.intervals.len()))?;
+        let lay = self.lay;
+        let (mstar, kn) = (lay.mstar, lay.local());
+        let nz = self.z.len();
+        let mut dw = vec![0.0; self.w.len()];
+        for (q, iv) in self.intervals.iter().enumerate() {
+            recover_local(lay, &self.blocks[q], &d[iv.state..iv.state + mstar], &d[nz..], &mut dw[q * kn..(q + 1) * kn]);
+        }
+        Ok((d, dw))
+    }
+
+    /// Residual-only refresh at the current iterate (after a trial step).
+    fn refresh<S: OdeSystem, C: Conditions>(&mut self, prob: &Problem<S, C>) -> Result<f64, BvpError> {
+        let lay = self.lay;
+        let (mstar, kn) = (lay.mstar, lay.local());
+        let mut res: f64 = 0.0;
+        for (q, iv) in self.intervals.iter().enumerate() {
+            let zl = &self.z[iv.state..iv.state + mstar];
+            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
+            let w = &self.w[q * kn..(q + 1) * kn];
+            let lr = refresh_residual(&prob.system, lay, iv, zl, zr, w, &self.p, &mut self.blocks[q], &mut self.scratch)?;
+            res = res.max(lr.collocation).max(lr.continuity);
+        }
+        Ok(res.max(self.conditions_residual(&prob.conditions)?))
+    }
+
+    /// Scaled max-norm of a correction: `|d_i| / (atol + rtol * scale_i)`, where a state entry's
+    /// scale is the largest magnitude of that entry over the mesh.
+    fn scaled_norm(&self, d: &[f64], atol: f64, rtol: f64) -> f64 {
+        let mstar = self.lay.mstar;
+        let mut scale = vec![0.0f64; mstar];
+        for (i, v) in self.z.iter().enumerate() {
+            scale[i % mstar] = scale[i % mstar].max(v.abs());
+        }
+        let nz = self.z.len();
+        let mut norm: f64 = 0.0;
+        for (i, v) in d[..nz].iter().enumerate() {
+            norm = norm.max(v.abs() / (atol + rtol * scale[i % mstar]));
+        }
+        for (q, v) in d[nz..].iter().enumerate() {
+            norm = norm.max(v.abs() / (atol + rtol * self.p[q].abs()));
+        }
+        norm
+    }
+
+    fn apply(&mut self, d: &[f64], dw: &[f64], lambda: f64) {
+        let nz = self.z.len();
+        for (a, b) in self.z.iter_mut().zip(&d[..nz]) {
+            *a += lambda * b;
+        }
+        for (a, b) in self.p.iter_mut().zip(&d[nz..]) {
+            *a += lambda * b;
+        }
+        for (a, b) in self.w.iter_mut().zip(dw) {
+            *a += lambda * b;
+        }
+    }
+
+    /// Solve the collocation equations on this mesh from the current iterate.
+    pub fn newton<S: OdeSystem, C: Conditions>(
+        &mut self,
+        prob: &Problem<S, C>,
+        atol: f64,
+        rtol: f64,
+        max_iterations: usize,
+    ) -> Result<NewtonReport, BvpError> {
+        // Newton stops when its correction is a small fraction of the discretization tolerance.
+        let target = 1e-3;
+        let linear = prob.system.is_linear();
+        let mut last_norm = f64::INFINITY;
+        let mut last_res = f64::INFINITY;
+        let mut lambda: f64 = 1.0;
+        for it in 1..=max_iterations {
+            last_res = self.linearize_all(prob)?;
+            let (d, dw) = self.correction()?;
+            let norm = self.scaled_norm(&d, atol, rtol);
+            if linear {
+                self.apply(&d, &dw, 1.0);
+                return Ok(NewtonReport { iterations: 1, residual: last_res });
+            }
+            if norm <= target {
+                self.apply(&d, &dw, 1.0);
+                return Ok(NewtonReport { iterations: it, residual: last_res });
+            }
+            let (z0, w0, p0) = (self.z.clone(), self.w.clone(), self.p.clone());
+            lambda = (lambda * 4.0).min(1.0);
+            loop {
+                self.apply(&d, &dw, lambda);
+                let trial = self.refresh(prob).and_then(|_| self.correction());
+                let ok = match trial {
+                    Ok((dbar, _)) => {
+                        let nbar = self.scaled_norm(&dbar, atol, rtol);
+                        if nbar <= (1.0 - lambda / 4.0) * norm {
+                            if lambda == 1.0 && nbar <= target {
+                                let (dbar, dwbar) = self.correction()?;
+                                self.apply(&dbar, &dwbar, 1.0);
+                                let residual = self.refresh(prob)?;
+                                return Ok(NewtonReport { iterations: it, residual });
+                            }
+                            true
+                        } else {
+                            false
+                        }
+                    }
+                    Err(BvpError::NonFinite { .. }) => false,
+                    Err(e) => return Err(e),
+                };
+                if ok {
+                    break;
+                }
+                self.z.copy_from_slice(&z0);
+                self.w.copy_from_slice(&w0);
+                self.p.copy_from_slice(&p0);
+                lambda *= 0.5;
+                if lambda < 1e-4 {
+                    return Err(BvpError::NewtonDiverged {
+                        iterations: it,
+                        last_correction: norm,
+                        last_residual: last_res,
+                    });
+                }
+            }
+            last_norm = norm;
+        }
+        Err(BvpError::NewtonDiverged {
+            iterations: max_iterations,
+            last_correction: last_norm,
+            last_residual: last_res,
+        })
+    }
+
+    /// Condition estimate of the last factorization.
+    pub fn condition_estimate(&self) -> f64 {
+        self.global.as_ref().map_or(f64::INFINITY, |g| g.condition_estimate())
+    }
+}
+
+fn with_intervals(e: BvpError, n: usize) -> BvpError {
+    match e {
+        BvpError::SingularSystem { kind, .. } => BvpError::SingularSystem { kind, intervals: n },
+        other => other,
+    }
+}

@@ -1,0 +1,99 @@
+//! Error estimation by mesh halving and mesh selection by equidistribution (COLNEW's `errchk`
+//! and `newmsh`).
+//!
+//! With `v` on a mesh and `v2` on the mesh with every subinterval halved, the error of `v2` in
+//! `u_i^(j)` (`j < m_i`) is estimated as `|v2 - v| / (2^p - 1)` with `p = k + m_i - j`, the order
+//! of collocation at `k` Gauss points between mesh points (Ascher, Christiansen and Russell 1979,
+//! Theorem 3.1; mesh points are superconvergent, of order `2k`). Each coarse subinterval is
+//! sampled at `t = 1/4, 1/2, 3/4`.
+
+use crate::discrete::Discrete;
+use crate::mesh::{equidistribute, Mesh};
+
+/// The estimate on every coarse subinterval.
+#[derive(Debug, Clone)]
+pub(crate) struct Estimate {
+    /// Largest scaled error of the fine solution per coarse subinterval (1 = at tolerance).
+    pub ratio: Vec<f64>,
+    /// Order that attains it.
+    pub order: Vec<usize>,
+    /// Largest absolute error estimate per component and derivative.
+    pub abs: Vec<Vec<f64>>,
+    /// Overall maximum of `ratio`.
+    pub max_ratio: f64,
+}
+
+const SAMPLES: [f64; 3] = [0.25, 0.5, 0.75];
+
+/// Compare `coarse` with `fine` (the halved mesh).
+pub(crate) fn estimate(coarse: &Discrete<'_>, fine: &Discrete<'_>, atol: f64, rtol: f64) -> Estimate {
+    let lay = coarse.lay;
+    let (mstar, kn) = (lay.mstar, lay.local());
+    let k = lay.k();
+    let nint = coarse.intervals.len();
+    let mut ratio = vec![0.0; nint];
+    let mut order = vec![k + 1; nint];
+    let mut abs: Vec<Vec<f64>> = lay.orders.iter().map(|&m| vec![0.0; m]).collect();
+    let mut vc = vec![0.0; mstar];
+    let mut vf = vec![0.0; mstar];
+    for (q, iv) in coarse.intervals.iter().enumerate() {
+        let zc = &coarse.z[iv.state..iv.state + mstar];
+        let wc = &coarse.w[q * kn..(q + 1) * kn];
+        for &t in &SAMPLES {
+            lay.state_at(t, iv.h, zc, wc, &mut vc);
+            // Fine subintervals 2q and 2q + 1 (halving keeps the order within a region).
+            let (fq, tf) = if t < 0.5 { (2 * q, 2.0 * t) } else { (2 * q + 1, 2.0 * t - 1.0) };
+            let fiv = &fine.intervals[fq];
+            let zf = &fine.z[fiv.state..fiv.state + mstar];
+            let wf = &fine.w[fq * kn..(fq + 1) * kn];
+            lay.state_at(tf, fiv.h, zf, wf, &mut vf);
+            for (i, &m) in lay.orders.iter().enumerate() {
+                for j in 0..m {
+                    let c = lay.offsets[i] + j;
+                    let p = k + m - j;
+                    let e = (vf[c] - vc[c]).abs() / (2f64.powi(p as i32) - 1.0);
+                    abs[i][j] = abs[i][j].max(e);
+                    let r = e / (atol + rtol * vf[c].abs());
+                    if r > ratio[q] {
+                        ratio[q] = r;
+                        order[q] = p;
+                    }
+                }
+            }
+        }
+    }
+    let max_ratio = ratio.iter().fold(0.0f64, |a, &b| a.max(b));
+    Estimate {
+        ratio,
+        order,
+        abs,
+        max_ratio,
+    }
+}
+
+/// Target scaled error of the next fine mesh, below 1 so that one more pass usually suffices.
+const SAFETY: f64 = 0.25;
+
+/// The next coarse mesh: each region's subintervals are placed by equidistributing the density
+/// `(ratio / SAFETY)^(1/p) / h` that would bring the fine mesh's error to `SAFETY` everywhere.
+/// Densities may fall at most by 4 and rise at most by 16 per step.
+pub(crate) fn next_mesh(mesh: &Mesh, est: &Estimate) -> Mesh {
+    let mut regions = Vec::with_capacity(mesh.region_count());
+    let mut q0 = 0;
+    for r in 0..mesh.region_count() {
+        let pts = mesh.points(r);
+        let nr = pts.len() - 1;
+        let mut rho = Vec::with_capacity(nr);
+        for (l, w) in pts.windows(2).enumerate() {
+            let h = w[1] - w[0];
+            let q = q0 + l;
+            let factor = (est.ratio[q] / SAFETY).powf(1.0 / est.order[q] as f64);
+            rho.push(factor.clamp(0.25, 16.0) / h);
+        }
+        let mass: f64 = rho.iter().zip(pts.windows(2)).map(|(r, w)| r * (w[1] - w[0])).sum();
+        let count = (mass.ceil() as usize).max(1);
+        regions.push(equidistribute(pts, &rho, count));
+        q0 += nr;
+    }
+    Mesh::from_points(regions)
+}

@@ -1,0 +1,118 @@
+//! Sizes and index maps shared by assembly, solution and error estimation, and the basis tables
+//! that depend only on `k` and the orders.
+
+use crate::basis::{taylor, Basis};
+
+/// Orders, offsets and the tabulated basis for one `k`.
+#[derive(Debug, Clone)]
+pub(crate) struct Layout {
+    pub orders: Vec<usize>,
+    /// `offsets[i]`: where component `i` starts in the state.
+    pub offsets: Vec<usize>,
+    /// Number of components.
+    pub n: usize,
+    /// State size `sum m_i`.
+    pub mstar: usize,
+    /// Unknown parameters.
+    pub np: usize,
+    pub basis: Basis,
+    /// `jt[q][r * k + s] = J_q(t_r, s)` for `q = 0..=max m`.
+    pub jt: Vec<Vec<f64>>,
+    /// `j1[q][s] = J_q(1, s)`.
+    pub j1: Vec<Vec<f64>>,
+    /// `tt[r][p] = t_r^p / p!` for `p < max m`.
+    pub tt: Vec<Vec<f64>>,
+}
+
+impl Layout {
+    pub fn new(orders: &[usize], np: usize, k: usize) -> Self {
+        let basis = Basis::gauss(k);
+        let mmax = *orders.iter().max().unwrap_or(&1);
+        let mut offsets = Vec::with_capacity(orders.len());
+        let mut acc = 0;
+        for &m in orders {
+            offsets.push(acc);
+            acc += m;
+        }
+        let t = basis.points().to_vec();
+        let jt = (0..=mmax)
+            .map(|q| {
+                let mut v = vec![0.0; k * k];
+                for r in 0..k {
+                    for s in 0..k {
+                        v[r * k + s] = basis.integral(q, t[r], s);
+                    }
+                }
+                v
+            })
+            .collect();
+        let j1 = (0..=mmax).map(|q| (0..k).map(|s| basis.integral(q, 1.0, s)).collect()).collect();
+        let tt = t.iter().map(|&tr| (0..mmax).map(|p| taylor(tr, p)).collect()).collect();
+        Self {
+            orders: orders.to_vec(),
+            offsets,
+            n: orders.len(),
+            mstar: acc,
+            np,
+            basis,
+            jt,
+            j1,
+            tt,
+        }
+    }
+
+    pub fn k(&self) -> usize {
+        self.basis.k()
+    }
+
+    /// Local unknowns per subinterval, `k n`.
+    pub fn local(&self) -> usize {
+        self.k() * self.n
+    }
+
+    /// The state at `t` in a subinterval of length `h` from its left state `z` and local
+    /// unknowns `w` (`w[s * n + i]`), for every component and derivative `j < m_i`.
+    pub fn state_at(&self, t: f64, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
+        let k = self.k();
+        for (i, &m) in self.orders.iter().enumerate() {
+            let off = self.offsets[i];
+            for j in 0..m {
+                let mut v = 0.0;
+                let mut hp = 1.0;
+                for p in 0..(m - j) {
+                    v += z[off + j + p] * hp;
+                    hp *= h * t / (p + 1) as f64;
+                }
+                let q = m - j;
+                let mut acc = 0.0;
+                for s in 0..k {
+                    acc += w[s * self.n + i] * self.basis.integral(q, t, s);
+                }
+                out[off + j] = v + h.powi(q as i32) * acc;
+            }
+        }
+    }
+
+    /// `u_i^(d)` at `t` for any `d <= m_i + k - 1` (above `m_i`: derivatives of the collocation
+    /// polynomial's highest part).
+    pub fn derivative_at(&self, t: f64, h: f64, z: &[f64], w: &[f64], i: usize, d: usize) -> f64 {
+        let m = self.orders[i];
+        let k = self.k();
+        if d < m {
+            let off = self.offsets[i];
+            let mut v = 0.0;
+            let mut hp = 1.0;
+            for p in 0..(m - d) {
+                v += z[off + d + p] * hp;
+                hp *= h * t / (p + 1) as f64;
+            }
+            let q = m - d;
+            let acc: f64 = (0..k).map(|s| w[s * self.n + i] * self.basis.integral(q, t, s)).sum();
+            v + h.powi(q as i32) * acc
+        } else {
+            let e = d - m;
+            let acc: f64 = (0..k).map(|s| w[s * self.n + i] * self.basis.lagrange_derivative(e, t, s)).sum();
+            acc / h.powi(e as i32)
+        }
+    }
+}

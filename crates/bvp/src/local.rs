@@ -1,0 +1,373 @@
+//! Linearisation and condensation of the collocation equations on one subinterval
+//! (COLNEW's assembly part, `gblock`/`vwblok`).
+//!
+//! On subinterval `l` the unknowns are the left state `z_l`, the `k n` local values
+//! `w = u^(m)` at the collocation points, and the parameters `p`. Newton's linearisation of the
+//! collocation equations `F = w - f(x_r, Z_r, p) = 0` reads `W dw + V dz_l + P dp = -F`, so the
+//! local unknowns are eliminated (`dw = -phi - X dz_l - Y dp` with `X = W^-1 V`, `Y = W^-1 P`,
+//! `phi = W^-1 F`) and only the continuity relation between neighbouring states reaches the global
+//! system:
+//!
+//! ```text
+//! dz_{l+1} - Gamma dz_l + Pi dp = -E - B phi,   Gamma = T - B X,   Pi = B Y,
+//! ```
+//!
+//! with `E = z_{l+1} - T z_l - B w` the continuity residual, `T` the Taylor shift of the state and
+//! `B` the map from local values to the state at the right end.
+
+use crate::dense_lu::SmallLu;
+use crate::error::BvpError;
+use crate::jacobian::rhs_jacobian;
+use crate::layout::Layout;
+use crate::problem::OdeSystem;
+
+/// One subinterval of the mesh.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Interval {
+    pub region: usize,
+    pub x: f64,
+    pub h: f64,
+    /// Global index of the left state `z_l` (the right one follows at `+ m*`).
+    pub state: usize,
+}
+
+/// The condensed blocks of one subinterval.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct LocalBlock {
+    pub lu: SmallLu,
+    /// `W^-1 [V | P | F]`, row-major `kn x (m* + np + 1)`.
+    pub xyphi: Vec<f64>,
+    /// `Gamma`, row-major `m* x m*`.
+    pub gamma: Vec<f64>,
+    /// `Pi`, row-major `m* x np`.
+    pub pi: Vec<f64>,
+    /// Continuity right-hand side `-E - B phi`.
+    pub crhs: Vec<f64>,
+}
+
+/// Work arrays reused across subintervals.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Scratch {
+    zr: Vec<f64>,
+    f: Vec<f64>,
+    dfdz: Vec<f64>,
+    dfdp: Vec<f64>,
+    fd: Vec<f64>,
+    wmat: Vec<f64>,
+    rhs: Vec<f64>,
+    lu_tmp: Vec<f64>,
+    hp: Vec<f64>,
+    e: Vec<f64>,
+}
+
+/// Residual norms of one subinterval.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct LocalResidual {
+    pub collocation: f64,
+    pub continuity: f64,
+}
+
+fn fill_powers(hp: &mut Vec<f64>, h: f64, upto: usize) {
+    hp.clear();
+    let mut v = 1.0;
+    for _ in 0..=upto {
+        hp.push(v);
+        v *= h;
+    }
+}
+
+/// State at collocation point `r` from the tables.
+fn state_at_point(lay: &Layout, r: usize, hp: &[f64], zl: &[f64], w: &[f64], out: &mut [f64]) {
+    let k = lay.k();
+    for (i, &m) in lay.orders.iter().enumerate() {
+        let off = lay.offsets[i];
+        for j in 0..m {
+            let mut v = 0.0;
+            for p in 0..(m - j) {
+                v += zl[off + j + p] * hp[p] * lay.tt[r][p];
+            }
+            let q = m - j;
+            let jq = &lay.jt[q][r * k..(r + 1) * k];
+            let mut acc = 0.0;
+            for s in 0..k {
+                acc += w[s * lay.n + i] * jq[s];
+            }
+            out[off + j] = v + hp[q] * acc;
+        }
+    }
+}
+
+fn check_finite(values: &[f64], x: f64, region: usize, function: &'static str) -> Result<(), BvpError> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(BvpError::NonFinite { function, x, region })
+    }
+}
+
+/// Continuity residual `E = z_{l+1} - T z_l - B w` into `e`.
+fn continuity_residual(lay: &Layout, hp: &[f64], zl: &[f64], zr: &[f64], w: &[f64], e: &mut Vec<f64>) {
+    let k = lay.k();
+    e.clear();
+    e.resize(lay.mstar, 0.0);
+    for (i, &m) in lay.orders.iter().enumerate() {
+        let off = lay.offsets[i];
+        for j in 0..m {
+            let mut v = zr[off + j];
+            for p in 0..(m - j) {
+                v -= zl[off + j + p] * hp[p] * crate::basis::taylor(1.0, p);
+            }
+            let q = m - j;
+            let mut acc = 0.0;
+            for s in 0..k {
+                acc += lay.j1[q][s] * w[s * lay.n + i];
+            }
+            e[off + j] = v - hp[q] * acc;
+        }
+    }
+}
+
+/// `out = B v` for a local vector `v` of length `kn` read with stride `stride` at column `col`.
+fn apply_b(lay: &Layout, hp: &[f64], v: &[f64], stride: usize, col: usize, out: &mut [f64]) {
+    let k = lay.k();
+    for (i, &m) in lay.orders.iter().enumerate() {
+        let off = lay.offsets[i];
+        for j in 0..m {
+            let q = m - j;
+            let mut acc = 0.0;
+            for s in 0..k {
+                acc += lay.j1[q][s] * v[(s * lay.n + i) * stride + col];
+            }
+            out[off + j] = hp[q] * acc;
+        }
+    }
+}
+
+/// Collocation residual `F` into `scratch.rhs[.., last column]`, returns its max-norm.
+#[allow(clippy::too_many_arguments)]
+fn collocation_residual<S: OdeSystem>(
+    sys: &S,
+    lay: &Layout,
+    iv: &Interval,
+    zl: &[f64],
+    w: &[f64],
+    p: &[f64],
+    sc: &mut Scratch,
+    stride: usize,
+    col: usize,
+    with_jacobian: bool,
+    block: &mut [f64],
+    wmat: &mut [f64],
+) -> Result<f64, BvpError> {
+    let k = lay.k();
+    let (n, mstar, np) = (lay.n, lay.mstar, lay.np);
+    let kn = k * n;
+    let mut fmax: f64 = 0.0;
+    sc.zr.resize(mstar, 0.0);
+    sc.f.resize(n, 0.0);
+    for r in 0..k {
+        let xr = iv.x + iv.h * lay.basis.points()[r];
+        state_at_point(lay, r, &sc.hp, zl, w, &mut sc.zr);
+        sys.rhs(xr, iv.region, &sc.zr, p, &mut sc.f);
+        check_finite(&sc.f, xr, iv.region, "rhs")?;
+        for i in 0..n {
+            let fi = w[r * n + i] - sc.f[i];
+            fmax = fmax.max(fi.abs());
+            block[(r * n + i) * stride + col] = fi;
+        }
+        if !with_jacobian {
+            continue;
+        }
+        rhs_jacobian(sys, xr, iv.region, &sc.zr, p, &sc.f, &mut sc.dfdz, &mut sc.dfdp, &mut sc.fd)?;
+        for i in 0..n {
+            let row = r * n + i;
+            let dfi = &sc.dfdz[i * mstar..(i + 1) * mstar];
+            // W row: identity minus df/dZ times dZ/dw.
+            for (ip, &m) in lay.orders.iter().enumerate() {
+                let off = lay.offsets[ip];
+                for j in 0..m {
+                    let d = dfi[off + j];
+                    if d == 0.0 {
+                        continue;
+                    }
+                    let q = m - j;
+                    let scale = d * sc.hp[q];
+                    let jq = &lay.jt[q][r * k..(r + 1) * k];
+                    for s in 0..k {
+                        wmat[row * kn + s * n + ip] -= scale * jq[s];
+                    }
+                }
+            }
+            wmat[row * kn + row] += 1.0;
+            // V row: -df/dZ times dZ/dz_l, stored in the first m* columns of the block.
+            for (ip, &m) in lay.orders.iter().enumerate() {
+                let off = lay.offsets[ip];
+                for jp in 0..m {
+                    let mut v = 0.0;
+                    for j in 0..=jp {
+                        v += dfi[off + j] * sc.hp[jp - j] * lay.tt[r][jp - j];
+                    }
+                    block[row * stride + off + jp] = -v;
+                }
+            }
+            for q in 0..np {
+                block[row * stride + mstar + q] = -sc.dfdp[i * np + q];
+            }
+        }
+    }
+    Ok(fmax)
+}
+
+/// Linearise and condense subinterval `iv`; fills `block` and returns the residual norms.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn linearize<S: OdeSystem>(
+    sys: &S,
+    lay: &Layout,
+    iv: &Interval,
+    zl: &[f64],
+    zr: &[f64],
+    w: &[f64],
+    p: &[f64],
+    block: &mut LocalBlock,
+    sc: &mut Scratch,
+) -> Result<LocalResidual, BvpError> {
+    let k = lay.k();
+    let (n, mstar, np) = (lay.n, lay.mstar, lay.np);
+    let kn = k * n;
+    let stride = mstar + np + 1;
+    let mmax = *lay.orders.iter().max().unwrap_or(&1);
+    fill_powers(&mut sc.hp, iv.h, mmax);
+    let mut wmat = std::mem::take(&mut sc.wmat);
+    wmat.clear();
+    wmat.resize(kn * kn, 0.0);
+    block.xyphi.clear();
+    block.xyphi.resize(kn * stride, 0.0);
+    let mut xyphi = std::mem::take(&mut block.xyphi);
+    let fmax = collocation_residual(sys, lay, iv, zl, w, p, sc, stride, stride - 1, true, &mut xyphi, &mut wmat);
+    let fmax = match fmax {
+        Ok(v) => v,
+        Err(e) => {
+            sc.wmat = wmat;
+            block.xyphi = xyphi;
+            return Err(e);
+        }
+    };
+    let factored = block.lu.factor(kn, &wmat);
+    sc.wmat = wmat;
+    if let Err(z) = factored {
+        block.xyphi = xyphi;
+        return Err(BvpError::SingularSystem {
+            kind: crate::error::Singularity::ZeroPivot { index: z.index },
+            intervals: 0,
+        });
+    }
+    block.lu.solve_in_place(&mut xyphi, stride, &mut sc.lu_tmp);
+    block.xyphi = xyphi;
+
+    // Gamma = T - B X, Pi = B Y, crhs = -E - B phi.
+    block.gamma.clear();
+    block.gamma.resize(mstar * mstar, 0.0);
+    block.pi.clear();
+    block.pi.resize(mstar * np, 0.0);
+    block.crhs.clear();
+    block.crhs.resize(mstar, 0.0);
+    for (i, &m) in lay.orders.iter().enumerate() {
+        let off = lay.offsets[i];
+        for j in 0..m {
+            let row = off + j;
+            for p_ in 0..(m - j) {
+                block.gamma[row * mstar + off + j + p_] += sc.hp[p_] * crate::basis::taylor(1.0, p_);
+            }
+            let q = m - j;
+            for s in 0..k {
+                let b = sc.hp[q] * lay.j1[q][s];
+                let src = &block.xyphi[(s * n + i) * stride..(s * n + i + 1) * stride];
+                for c in 0..mstar {
+                    block.gamma[row * mstar + c] -= b * src[c];
+                }
+                for c in 0..np {
+                    block.pi[row * np + c] += b * src[mstar + c];
+                }
+                block.crhs[row] -= b * src[stride - 1];
+            }
+        }
+    }
+    continuity_residual(lay, &sc.hp, zl, zr, w, &mut sc.e);
+    let mut emax: f64 = 0.0;
+    for (c, &e) in block.crhs.iter_mut().zip(sc.e.iter()) {
+        *c -= e;
+        emax = emax.max(e.abs());
+    }
+    Ok(LocalResidual {
+        collocation: fmax,
+        continuity: emax,
+    })
+}
+
+/// Residual-only pass with the factorization of the last [`linearize`]: refreshes `phi` and
+/// `crhs` for a new iterate (the simplified Newton correction of the damping test).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn refresh_residual<S: OdeSystem>(
+    sys: &S,
+    lay: &Layout,
+    iv: &Interval,
+    zl: &[f64],
+    zr: &[f64],
+    w: &[f64],
+    p: &[f64],
+    block: &mut LocalBlock,
+    sc: &mut Scratch,
+) -> Result<LocalResidual, BvpError> {
+    let k = lay.k();
+    let (n, mstar, np) = (lay.n, lay.mstar, lay.np);
+    let kn = k * n;
+    let stride = mstar + np + 1;
+    let mmax = *lay.orders.iter().max().unwrap_or(&1);
+    fill_powers(&mut sc.hp, iv.h, mmax);
+    let mut rhs = std::mem::take(&mut sc.rhs);
+    rhs.clear();
+    rhs.resize(kn, 0.0);
+    let mut dummy = Vec::new();
+    let fmax = collocation_residual(sys, lay, iv, zl, w, p, sc, 1, 0, false, &mut rhs, &mut dummy);
+    let fmax = match fmax {
+        Ok(v) => v,
+        Err(e) => {
+            sc.rhs = rhs;
+            return Err(e);
+        }
+    };
+    block.lu.solve_in_place(&mut rhs, 1, &mut sc.lu_tmp);
+    for (row, v) in rhs.iter().enumerate() {
+        block.xyphi[row * stride + stride - 1] = *v;
+    }
+    sc.rhs = rhs;
+    continuity_residual(lay, &sc.hp, zl, zr, w, &mut sc.e);
+    let mut bphi = vec![0.0; mstar];
+    apply_b(lay, &sc.hp, &block.xyphi, stride, stride - 1, &mut bphi);
+    let mut emax: f64 = 0.0;
+    for c in 0..mstar {
+        block.crhs[c] = -sc.e[c] - bphi[c];
+        emax = emax.max(sc.e[c].abs());
+    }
+    Ok(LocalResidual {
+        collocation: fmax,
+        continuity: emax,
+    })
+}
+
+/// Recover `dw = -phi - X dz_l - Y dp` after the global solve.
+pub(crate) fn recover_local(lay: &Layout, block: &LocalBlock, dzl: &[f64], dp: &[f64], dw: &mut [f64]) {
+    let (mstar, np) = (lay.mstar, lay.np);
+    let stride = mstar + np + 1;
+    for (row, d) in dw.iter_mut().enumerate() {
+        let src = &block.xyphi[row * stride..(row + 1) * stride];
+        let mut v = -src[stride - 1];
+        for c in 0..mstar {
+            v -= src[c] * dzl[c];
+        }
+        for c in 0..np {
+            v -= src[mstar + c] * dp[c];
+        }
+        *d = v;
+    }
+}

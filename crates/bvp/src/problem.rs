@@ -1,0 +1,221 @@
+//! Stating a problem: the mixed-order system, its domain with interfaces, and its conditions.
+
+use crate::conditions::Conditions;
+use crate::error::BvpError;
+
+/// A system of mixed order `u_i^(m_i) = f_i(x, z(u), p)`, `i = 0..n`.
+///
+/// The state `z` stacks each component's value and derivatives below its order:
+/// `z = [u_0, u_0', ..., u_0^(m_0 - 1), u_1, ...]`, `m* = sum m_i` entries.
+///
+/// Only [`orders`](OdeSystem::orders) and [`rhs`](OdeSystem::rhs) are required. Without
+/// [`jacobian`](OdeSystem::jacobian) the solver differentiates `rhs` by finite differences.
+pub trait OdeSystem {
+    /// Orders `m_i >= 1` of the components.
+    fn orders(&self) -> &[usize];
+
+    /// Number of unknown parameters `p` (eigenvalues, periods, ...). Each needs one extra condition.
+    fn parameter_count(&self) -> usize {
+        0
+    }
+
+    /// Declares `f` affine in `z` and `p`: the solver then takes a single Newton step.
+    fn is_linear(&self) -> bool {
+        false
+    }
+
+    /// Writes `f_i(x, z, p)` into `f` (length `n`). `region` says which side of an interface `x`
+    /// belongs to.
+    fn rhs(&self, x: f64, region: usize, z: &[f64], p: &[f64], f: &mut [f64]);
+
+    /// Writes `df/dz` (row-major `n x m*`) and `df/dp` (row-major `n x np`), both zeroed on entry,
+    /// and returns `true`; or returns `false` (the default) to ask for finite differences.
+    fn jacobian(
+        &self,
+        _x: f64,
+        _region: usize,
+        _z: &[f64],
+        _p: &[f64],
+        _dfdz: &mut [f64],
+        _dfdp: &mut [f64],
+    ) -> bool {
+        false
+    }
+}
+
+/// A system given by closures, for quick use.
+///
+/// ```
+/// use bvp::{FnSystem, OdeSystem};
+/// // u'' = -u, one component of order 2.
+/// let sys = FnSystem::new(vec![2], |_x, z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = -z[0]).linear();
+/// let mut f = [0.0];
+/// sys.rhs(0.0, 0, &[2.0, 0.0], &[], &mut f);
+/// assert_eq!(f[0], -2.0);
+/// ```
+pub struct FnSystem<F> {
+    orders: Vec<usize>,
+    rhs: F,
+    parameters: usize,
+    linear: bool,
+}
+
+impl<F> FnSystem<F>
+where
+    F: Fn(f64, &[f64], &[f64], &mut [f64]),
+{
+    /// A nonlinear system without parameters; see [`linear`](Self::linear) and
+    /// [`with_parameters`](Self::with_parameters).
+    pub fn new(orders: Vec<usize>, rhs: F) -> Self {
+        Self {
+            orders,
+            rhs,
+            parameters: 0,
+            linear: false,
+        }
+    }
+
+    /// Declare the system affine (one Newton step).
+    pub fn linear(mut self) -> Self {
+        self.linear = true;
+        self
+    }
+
+    /// Declare `count` unknown parameters.
+    pub fn with_parameters(mut self, count: usize) -> Self {
+        self.parameters = count;
+        self
+    }
+}
+
+impl<F> OdeSystem for FnSystem<F>
+where
+    F: Fn(f64, &[f64], &[f64], &mut [f64]),
+{
+    fn orders(&self) -> &[usize] {
+        &self.orders
+    }
+    fn parameter_count(&self) -> usize {
+        self.parameters
+    }
+    fn is_linear(&self) -> bool {
+        self.linear
+    }
+    fn rhs(&self, x: f64, _region: usize, z: &[f64], p: &[f64], f: &mut [f64]) {
+        (self.rhs)(x, z, p, f)
+    }
+}
+
+/// The interval `[a, b]` split at interface points into regions `[c_r, c_{r+1}]`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Domain {
+    breakpoints: Vec<f64>,
+}
+
+impl Domain {
+    /// `breakpoints = [a, c_1, ..., b]`, finite and strictly increasing, at least two.
+    pub fn new(breakpoints: Vec<f64>) -> Result<Self, BvpError> {
+        if breakpoints.len() < 2 {
+            return Err(BvpError::DimensionMismatch {
+                what: "domain breakpoints (at least 2)",
+                expected: 2,
+                got: breakpoints.len(),
+            });
+        }
+        for (i, &x) in breakpoints.iter().enumerate() {
+            if !x.is_finite() {
+                return Err(BvpError::InvalidInput {
+                    name: "breakpoint",
+                    value: x,
+                    constraint: "finite",
+                });
+            }
+            if i > 0 && x <= breakpoints[i - 1] {
+                return Err(BvpError::InvalidInput {
+                    name: "breakpoint",
+                    value: x,
+                    constraint: "strictly greater than the previous breakpoint",
+                });
+            }
+        }
+        Ok(Self { breakpoints })
+    }
+
+    /// A single region `[a, b]`.
+    pub fn interval(a: f64, b: f64) -> Result<Self, BvpError> {
+        Self::new(vec![a, b])
+    }
+
+    /// Number of regions.
+    pub fn regions(&self) -> usize {
+        self.breakpoints.len() - 1
+    }
+
+    /// `[a, c_1, ..., b]`.
+    pub fn breakpoints(&self) -> &[f64] {
+        &self.breakpoints
+    }
+
+    /// Ends of region `r`.
+    pub fn region_bounds(&self, r: usize) -> (f64, f64) {
+        (self.breakpoints[r], self.breakpoints[r + 1])
+    }
+}
+
+/// A boundary-value problem: system, conditions and domain, checked for consistent sizes.
+pub struct Problem<S, C> {
+    pub(crate) system: S,
+    pub(crate) conditions: C,
+    pub(crate) domain: Domain,
+}
+
+impl<S: OdeSystem, C: Conditions> Problem<S, C> {
+    /// Checks that the orders are at least 1 and that there are `regions * m* + np` conditions.
+    pub fn new(system: S, conditions: C, domain: Domain) -> Result<Self, BvpError> {
+        let orders = system.orders();
+        if orders.is_empty() {
+            return Err(BvpError::DimensionMismatch {
+                what: "number of components",
+                expected: 1,
+                got: 0,
+            });
+        }
+        if let Some(&m) = orders.iter().find(|&&m| m == 0) {
+            return Err(BvpError::InvalidInput {
+                name: "order",
+                value: m as f64,
+                constraint: "m_i >= 1",
+            });
+        }
+        let mstar: usize = orders.iter().sum();
+        let expected = domain.regions() * mstar + system.parameter_count();
+        if conditions.count() != expected {
+            return Err(BvpError::DimensionMismatch {
+                what: "conditions (regions * sum of orders + parameters)",
+                expected,
+                got: conditions.count(),
+            });
+        }
+        conditions.check(orders, domain.regions(), system.parameter_count())?;
+        Ok(Self {
+            system,
+            conditions,
+            domain,
+        })
+    }
+
+    /// The system.
+    pub fn system(&self) -> &S {
+        &self.system
+    }
+
+    /// The conditions.
+    pub fn conditions(&self) -> &C {
+        &self.conditions
+    }
+
+    /// The domain.
+    pub fn domain(&self) -> &Domain {
+        &self.domain
+    }
+}

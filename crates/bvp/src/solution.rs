@@ -1,0 +1,192 @@
+//! The continuous solution: evaluate anywhere, with derivatives, plus its diagnostics.
+
+use crate::diagnostics::Diagnostics;
+use crate::discrete::Discrete;
+use crate::error::BvpError;
+use crate::layout::Layout;
+use crate::mesh::Mesh;
+
+/// A converged collocation solution on its final mesh.
+///
+/// Between mesh points each component is the collocation polynomial of degree `k + m_i - 1`;
+/// the state `(u_i, ..., u_i^(m_i - 1))` is continuous within a region. At an interface use
+/// [`value_in_region`](Self::value_in_region) to pick a side.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    lay: Layout,
+    mesh: Mesh,
+    /// `(x, h, state index)` per subinterval, region by region.
+    intervals: Vec<(usize, f64, f64, usize)>,
+    z: Vec<f64>,
+    w: Vec<f64>,
+    p: Vec<f64>,
+    diagnostics: Diagnostics,
+}
+
+impl Solution {
+    pub(crate) fn from_discrete(d: &Discrete<'_>, diagnostics: Diagnostics) -> Self {
+        Self {
+            lay: d.lay.clone(),
+            mesh: d.mesh.clone(),
+            intervals: d.intervals.iter().map(|iv| (iv.region, iv.x, iv.h, iv.state)).collect(),
+            z: d.z.clone(),
+            w: d.w.clone(),
+            p: d.p.clone(),
+            diagnostics,
+        }
+    }
+
+    /// The unknown parameters (empty if none).
+    pub fn parameters(&self) -> &[f64] {
+        &self.p
+    }
+
+    /// The final mesh.
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// Orders of the components.
+    pub fn orders(&self) -> &[usize] {
+        &self.lay.orders
+    }
+
+    /// How the solve went.
+    pub fn diagnostics(&self) -> &Diagnostics {
+        &self.diagnostics
+    }
+
+    /// The region holding `x`: the one to the right at an interface, the last one at `b`.
+    pub fn region_of(&self, x: f64) -> Result<usize, BvpError> {
+        let nr = self.mesh.region_count();
+        let a = self.mesh.points(0)[0];
+        let last = self.mesh.points(nr - 1);
+        let b = last[last.len() - 1];
+        if !(x >= a && x <= b) {
+            return Err(BvpError::OutsideDomain { x, a, b });
+        }
+        Ok((0..nr).rev().find(|&r| x >= self.mesh.points(r)[0]).unwrap_or(0))
+    }
+
+    fn locate(&self, region: usize, x: f64) -> Result<(usize, f64), BvpError> {
+        if region >= self.mesh.region_count() {
+            return Err(BvpError::DimensionMismatch {
+                what: "region index (below the region count)",
+                expected: self.mesh.region_count(),
+                got: region,
+            });
+        }
+        let pts = self.mesh.points(region);
+        let (a, b) = (pts[0], pts[pts.len() - 1]);
+        if !(x >= a && x <= b) {
+            return Err(BvpError::OutsideDomain { x, a, b });
+        }
+        let first: usize = (0..region).map(|r| self.mesh.intervals_in(r)).sum();
+        let l = match pts.binary_search_by(|p| p.total_cmp(&x)) {
+            Ok(i) => i.min(pts.len() - 2),
+            Err(i) => i - 1,
+        };
+        let q = first + l;
+        let (_, x0, h, _) = self.intervals[q];
+        Ok((q, (x - x0) / h))
+    }
+
+    /// `u_component^(derivative)(x)` taking `x` in `region` (one-sided at the region's ends).
+    /// Derivatives up to `m_i` are available.
+    pub fn value_in_region(&self, region: usize, x: f64, component: usize, derivative: usize) -> Result<f64, BvpError> {
+        let Some(&m) = self.lay.orders.get(component) else {
+            return Err(BvpError::DimensionMismatch {
+                what: "component index",
+                expected: self.lay.n,
+                got: component,
+            });
+        };
+        if derivative > m {
+            return Err(BvpError::DimensionMismatch {
+                what: "derivative (at most the component's order)",
+                expected: m,
+                got: derivative,
+            });
+        }
+        let (q, t) = self.locate(region, x)?;
+        let (_, _, h, state) = self.intervals[q];
+        let kn = self.lay.local();
+        let z = &self.z[state..state + self.lay.mstar];
+        let w = &self.w[q * kn..(q + 1) * kn];
+        Ok(self.lay.derivative_at(t, h, z, w, component, derivative))
+    }
+
+    /// `u_component^(derivative)(x)`; at an interface, the right-hand limit.
+    ///
+    /// ```
+    /// # use bvp::*;
+    /// // u'' = -u on [0, pi/2], u(0) = 0, u(pi/2) = 1: u = sin x.
+    /// let sys = FnSystem::new(vec![2], |_x, z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = -z[0]).linear();
+    /// let bc = LinearConditions::new()
+    ///     .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 0.0)
+    ///     .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 1.0);
+    /// let prob = Problem::new(sys, bc, Domain::interval(0.0, std::f64::consts::FRAC_PI_2)?)?;
+    /// let sol = solve(&prob, &SolverOptions::default())?;
+    /// assert!((sol.value(0.5, 0, 0)? - 0.5f64.sin()).abs() < 1e-8);
+    /// assert!((sol.value(0.5, 0, 2)? + 0.5f64.sin()).abs() < 1e-6);
+    /// # Ok::<(), bvp::BvpError>(())
+    /// ```
+    pub fn value(&self, x: f64, component: usize, derivative: usize) -> Result<f64, BvpError> {
+        let r = self.region_of(x)?;
+        self.value_in_region(r, x, component, derivative)
+    }
+
+    /// [`value`](Self::value) at many points.
+    pub fn values(&self, xs: &[f64], component: usize, derivative: usize) -> Result<Vec<f64>, BvpError> {
+        xs.iter().map(|&x| self.value(x, component, derivative)).collect()
+    }
+
+    /// The whole state `(u_0, ..., u_0^(m_0-1), u_1, ...)` at `x` in `region` into `out`.
+    pub fn state_in_region(&self, region: usize, x: f64, out: &mut [f64]) -> Result<(), BvpError> {
+        if out.len() != self.lay.mstar {
+            return Err(BvpError::DimensionMismatch {
+                what: "state buffer",
+                expected: self.lay.mstar,
+                got: out.len(),
+            });
+        }
+        let (q, t) = self.locate(region, x)?;
+        let (_, _, h, state) = self.intervals[q];
+        let kn = self.lay.local();
+        self.lay.state_at(t, h, &self.z[state..state + self.lay.mstar], &self.w[q * kn..(q + 1) * kn], out);
+        Ok(())
+    }
+
+    /// Integral of `u_component` over region `region`, by the `k`-point Gauss rule on each
+    /// subinterval (exact up to the polynomial degree `k + m - 1 <= 2k - 1`, otherwise of the
+    /// same order as the solution).
+    pub fn integral_in_region(&self, region: usize, component: usize) -> Result<f64, BvpError> {
+        if component >= self.lay.n {
+            return Err(BvpError::DimensionMismatch { what: "component index", expected: self.lay.n, got: component });
+        }
+        let pts = self.mesh.points(region.min(self.mesh.region_count() - 1));
+        if region >= self.mesh.region_count() {
+            return Err(BvpError::DimensionMismatch { what: "region index", expected: self.mesh.region_count(), got: region });
+        }
+        // Gauss rule with enough points to integrate the piecewise polynomial exactly.
+        let m = self.lay.orders[component];
+        let rule = crate::basis::Basis::gauss((self.lay.k() + m).div_ceil(2).max(1));
+        let mut acc = 0.0;
+        for w in pts.windows(2) {
+            let h = w[1] - w[0];
+            for (t, wt) in rule.points().iter().zip(rule.weights()) {
+                acc += h * wt * self.value_in_region(region, w[0] + h * t, component, 0)?;
+            }
+        }
+        Ok(acc)
+    }
+
+    /// Internal: the pieces needed to warm-start another solve.
+    pub(crate) fn warm(&self, region: usize, x: f64, state: &mut [f64], top: &mut [f64]) -> Result<(), BvpError> {
+        self.state_in_region(region, x, state)?;
+        for (i, &m) in self.lay.orders.iter().enumerate() {
+            top[i] = self.value_in_region(region, x, i, m)?;
+        }
+        Ok(())
+    }
+}

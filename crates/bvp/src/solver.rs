@@ -1,0 +1,254 @@
+//! The control loop: solve on a mesh and on its halving, estimate, select, repeat
+//! (COLNEW's `contrl`).
+
+use std::time::Instant;
+
+use crate::conditions::Conditions;
+use crate::diagnostics::Diagnostics;
+use crate::discrete::Discrete;
+use crate::error::{BvpError, Singularity};
+use crate::estimate::{estimate, next_mesh};
+use crate::layout::Layout;
+use crate::mesh::Mesh;
+use crate::options::SolverOptions;
+use crate::problem::{OdeSystem, Problem};
+use crate::solution::Solution;
+
+/// A guess of the state `(u_0, u_0', ..., u_1, ...)` at `x` in `region`.
+pub type StateGuess<'a> = &'a dyn Fn(f64, usize, &mut [f64]);
+
+/// Where a solve starts: mesh, first iterate and parameters. The default is the uniform mesh of
+/// [`SolverOptions::initial_intervals`], a zero iterate and zero parameters.
+#[derive(Default, Clone)]
+pub struct Start<'a> {
+    mesh: Option<Mesh>,
+    guess: Option<StateGuess<'a>>,
+    previous: Option<&'a Solution>,
+    parameters: Option<Vec<f64>>,
+}
+
+impl<'a> Start<'a> {
+    /// Start from `mesh`.
+    pub fn mesh(mut self, mesh: Mesh) -> Self {
+        self.mesh = Some(mesh);
+        self
+    }
+
+    /// Start from a guessed state.
+    pub fn guess(mut self, guess: StateGuess<'a>) -> Self {
+        self.guess = Some(guess);
+        self
+    }
+
+    /// Warm start from a previous solution (of this or a nearby problem): its mesh, values and
+    /// parameters, unless a mesh or parameters are also given.
+    pub fn from_solution(mut self, previous: &'a Solution) -> Self {
+        self.previous = Some(previous);
+        self
+    }
+
+    /// Starting values of the unknown parameters.
+    pub fn parameters(mut self, p: Vec<f64>) -> Self {
+        self.parameters = Some(p);
+        self
+    }
+}
+
+/// Solve from the default start. See [`solve_from`].
+pub fn solve<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options: &SolverOptions) -> Result<Solution, BvpError> {
+    solve_from(problem, options, &Start::default())
+}
+
+/// Solve `problem` to the tolerances of `options`, starting from `start`.
+///
+/// Each pass solves the collocation equations on a mesh and on its halving, estimates the error
+/// of the finer solution from the difference, and either returns it or selects a new mesh. The
+/// returned solution is the finer one.
+pub fn solve_from<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options: &SolverOptions, start: &Start<'_>) -> Result<Solution, BvpError> {
+    let clock = Instant::now();
+    options.validate()?;
+    let sys = &problem.system;
+    let np = sys.parameter_count();
+    let lay = Layout::new(sys.orders(), np, options.k);
+    let domain = &problem.domain;
+
+    let mut mesh = match (&start.mesh, start.previous) {
+        (Some(m), _) => m.clone(),
+        (None, Some(prev)) => prev.mesh().clone(),
+        (None, None) => Mesh::uniform(domain, options.initial_intervals),
+    };
+    if !mesh.fits(domain) {
+        return Err(BvpError::DimensionMismatch {
+            what: "starting mesh (same regions and ends as the domain, increasing points)",
+            expected: domain.regions(),
+            got: mesh.region_count(),
+        });
+    }
+    let mut params = match (&start.parameters, start.previous) {
+        (Some(p), _) => p.clone(),
+        (None, Some(prev)) => prev.parameters().to_vec(),
+        (None, None) => vec![0.0; np],
+    };
+    if params.len() != np {
+        return Err(BvpError::DimensionMismatch { what: "starting parameters", expected: np, got: params.len() });
+    }
+    if let Some(prev) = start.previous {
+        if prev.orders() != sys.orders() {
+            return Err(BvpError::DimensionMismatch {
+                what: "orders of the warm-start solution",
+                expected: sys.orders().len(),
+                got: prev.orders().len(),
+            });
+        }
+    }
+
+    let linear = sys.is_linear();
+    let mut newton_total = 0;
+    let mut best = (f64::INFINITY, 0usize);
+    let mut source: Option<Solution> = None;
+    for pass in 1..=options.max_mesh_iterations {
+        if 2 * mesh.intervals() > options.max_intervals {
+            return Err(BvpError::MeshLimit { max_intervals: options.max_intervals, intervals: best.1, best_error: best.0 });
+        }
+        let mut coarse = Discrete::new(&lay, mesh.clone(), params.clone());
+        if !linear {
+            let from = source.as_ref().or(start.previous);
+            initialize(&mut coarse, sys, from, start.guess)?;
+        }
+        newton_total += coarse.newton(problem, options.atol, options.rtol, options.max_newton)?.iterations;
+
+        let mut fine = Discrete::new(&lay, mesh.halved(), coarse.p.clone());
+        if !linear {
+            interpolate_from(&mut fine, &coarse);
+        }
+        let report = fine.newton(problem, options.atol, options.rtol, options.max_newton)?;
+        newton_total += report.iterations;
+
+        let est = estimate(&coarse, &fine, options.atol, options.rtol);
+        if est.max_ratio < best.0 {
+            best = (est.max_ratio, fine.mesh.intervals());
+        }
+        if est.max_ratio <= 1.0 {
+            let cond = fine.condition_estimate();
+            if !(cond <= options.ill_conditioned) {
+                return Err(BvpError::SingularSystem {
+                    kind: Singularity::IllConditioned { condition_estimate: cond },
+                    intervals: fine.mesh.intervals(),
+                });
+            }
+            let diagnostics = Diagnostics {
+                k: options.k,
+                intervals: fine.mesh.intervals(),
+                intervals_per_region: (0..fine.mesh.region_count()).map(|r| fine.mesh.intervals_in(r)).collect(),
+                scaled_error_estimate: est.max_ratio,
+                error_estimate: est.abs.clone(),
+                residual: report.residual,
+                newton_iterations: newton_total,
+                mesh_iterations: pass,
+                condition_estimate: cond,
+                solve_seconds: clock.elapsed().as_secs_f64(),
+                atol: options.atol,
+                rtol: options.rtol,
+            };
+            return Ok(Solution::from_discrete(&fine, diagnostics));
+        }
+        let next = next_mesh(&mesh, &est);
+        params = fine.p.clone();
+        if !linear {
+            source = Some(Solution::from_discrete(&fine, placeholder_diagnostics(options)));
+        }
+        mesh = next;
+    }
+    Err(BvpError::MeshLimit { max_intervals: options.max_intervals, intervals: best.1, best_error: best.0 })
+}
+
+fn placeholder_diagnostics(options: &SolverOptions) -> Diagnostics {
+    Diagnostics {
+        k: options.k,
+        intervals: 0,
+        intervals_per_region: Vec::new(),
+        scaled_error_estimate: 0.0,
+        error_estimate: Vec::new(),
+        residual: 0.0,
+        newton_iterations: 0,
+        mesh_iterations: 0,
+        condition_estimate: 0.0,
+        solve_seconds: 0.0,
+        atol: options.atol,
+        rtol: options.rtol,
+    }
+}
+
+/// First iterate on `d` from a previous solution, or a guess, or zero.
+fn initialize<S: OdeSystem>(d: &mut Discrete<'_>, sys: &S, from: Option<&Solution>, guess: Option<StateGuess<'_>>) -> Result<(), BvpError> {
+    let lay = d.lay;
+    let (mstar, n, kn, k) = (lay.mstar, lay.n, lay.local(), lay.k());
+    let mut state = vec![0.0; mstar];
+    let mut top = vec![0.0; n];
+    let mut f = vec![0.0; n];
+    if from.is_none() && guess.is_none() {
+        return Ok(());
+    }
+    let nr = d.mesh.region_count();
+    for r in 0..nr {
+        let pts = d.mesh.points(r).to_vec();
+        for (l, &x) in pts.iter().enumerate() {
+            let idx = d.region_state[r] + l * mstar;
+            if let Some(prev) = from {
+                prev.warm(r, x, &mut state, &mut top)?;
+            } else if let Some(g) = guess {
+                g(x, r, &mut state);
+            }
+            d.z[idx..idx + mstar].copy_from_slice(&state);
+        }
+    }
+    let points = lay.basis.points().to_vec();
+    for q in 0..d.intervals.len() {
+        let iv = d.intervals[q];
+        for (s, &t) in points.iter().enumerate().take(k) {
+            let x = iv.x + iv.h * t;
+            if let Some(prev) = from {
+                prev.warm(iv.region, x, &mut state, &mut top)?;
+                d.w[q * kn + s * n..q * kn + (s + 1) * n].copy_from_slice(&top);
+            } else if let Some(g) = guess {
+                g(x, iv.region, &mut state);
+                sys.rhs(x, iv.region, &state, &d.p, &mut f);
+                if f.iter().any(|v| !v.is_finite()) {
+                    return Err(BvpError::NonFinite { function: "rhs", x, region: iv.region });
+                }
+                d.w[q * kn + s * n..q * kn + (s + 1) * n].copy_from_slice(&f);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Iterate on the halved mesh from the coarse solution (exact polynomial restriction).
+fn interpolate_from(fine: &mut Discrete<'_>, coarse: &Discrete<'_>) {
+    let lay = coarse.lay;
+    let (mstar, n, kn) = (lay.mstar, lay.n, lay.local());
+    let mut state = vec![0.0; mstar];
+    let points = lay.basis.points().to_vec();
+    for (q, iv) in coarse.intervals.iter().enumerate() {
+        let zc = &coarse.z[iv.state..iv.state + mstar];
+        let wc = &coarse.w[q * kn..(q + 1) * kn];
+        for half in 0..2 {
+            let fq = 2 * q + half;
+            let fiv = fine.intervals[fq];
+            lay.state_at(0.5 * half as f64, iv.h, zc, wc, &mut state);
+            fine.z[fiv.state..fiv.state + mstar].copy_from_slice(&state);
+            for (s, &t) in points.iter().enumerate() {
+                let tc = 0.5 * (half as f64 + t);
+                for i in 0..n {
+                    let m = lay.orders[i];
+                    fine.w[fq * kn + s * n + i] = lay.derivative_at(tc, iv.h, zc, wc, i, m);
+                }
+            }
+        }
+        // Right end of the region's last subinterval.
+        let last = 2 * q + 1;
+        let fiv = fine.intervals[last];
+        lay.state_at(1.0, iv.h, zc, wc, &mut state);
+        fine.z[fiv.state + mstar..fiv.state + 2 * mstar].copy_from_slice(&state);
+    }
+}
