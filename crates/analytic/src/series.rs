@@ -2,7 +2,7 @@
 //! truncation bound and Kummer acceleration.
 
 use crate::error::AnalyticError;
-use crate::util::{reduce_angle, Sum};
+use crate::util::{expm1, reduce_angle, sqrt, Sum};
 use num_complex::Complex64;
 use shell::Coefficients;
 use std::f64::consts::PI;
@@ -23,29 +23,41 @@ pub const MAX_TERMS: u64 = 10_000_000;
 ///
 /// ## Kummer acceleration
 /// With `mu^2 = -A4/A5` and `P(n) = (n^2 - mu^2) D(n) = n^6 - [(A1 + mu^2) n^4 - B n^2 + mu^2 A2]`,
-/// `B = A2 + mu^2 A1 + A3^2/A5` (a polynomial: no pole at `n = mu`),
+/// `B = A2 + mu^2 A1 + A3^2/A5` (a polynomial: no pole at `n = mu`), the series subtracts the
+/// terms of the beam-like comparison `D~(n) = n^4 + beta`, `beta = max(A2 + A3^2/A5, 1)` (the
+/// large-`n` limit of `D(n) - n^4 + A1 n^2`). Unlike a bare `1/n^4`, `1/D~(n)` is close to
+/// `1/D(n)` for small `n` as well, so no digits are lost to cancellation on stiff foundations:
 ///
 /// ```text
-/// 1/D(n) - 1/n^4                 = r_n = (A1 n^4 - B n^2 + mu^2 A2) / (n^4 P(n))
-/// n/P(n) - 1/n^5                 = s_n = ((A1 + mu^2) n^4 - B n^2 + mu^2 A2) / (n^5 P(n))
-/// sum cos(n t)/n^4 = pi^4/90 - pi^2 t^2/12 + pi t^3/12 - t^4/48                 (0 <= t <= 2 pi)
-/// sum sin(n t)/n^5 = pi^4 t/90 - pi^2 t^3/36 + pi t^4/48 - t^5/240               (0 <= t <= 2 pi)
-/// z   = A4/A2 + P*/(pi A2) + (2 P*/pi) [ sum cos(n t)/n^4 + sum_{n<=N} r_n cos(n t) ]
-/// psi = (2 P*/pi) (A3/A5) [ sum sin(n t)/n^5 + sum_{n<=N} s_n sin(n t) ]
+/// 1/D(n) - 1/D~(n)    = r_n = (A1 n^4 + (beta - B) n^2 + mu^2 (A2 - beta)) / (P(n) D~(n))
+/// n/P(n) - 1/(n D~(n)) = s_n = ((A1 + mu^2) n^4 + (beta - B) n^2 + mu^2 A2) / (n P(n) D~(n))
+/// z   = A4/A2 + P*/(pi A2) + (2 P*/pi) [ Gz(t) + sum_{n<=N} r_n cos(n t) ]
+/// psi = (2 P*/pi) (A3/A5) [ Gpsi(t) + sum_{n<=N} s_n sin(n t) ]
 /// ```
+///
+/// where, with `x = i sqrt(beta)`, `s = sqrt(-x)` (`Re s > 0`) and `0 <= t <= pi`,
+///
+/// ```text
+/// Gz(t)   = sum cos(n t) / (n^4 + beta)     = Im[ pi cosh(s (pi - t)) / (2 s sinh(pi s)) + 1/(2 x) ] / sqrt(beta)
+/// Gpsi(t) = sum sin(n t) / (n (n^4 + beta)) = [ (pi - t)/2 - Im( x pi sinh(s (pi - t)) / (2 sinh(pi s)) ) / sqrt(beta) ] / beta
+/// ```
+///
+/// (from `sum cos(n t)/(n^2 + s^2)` and `sum n sin(n t)/(n^2 + s^2)`, evaluated with decaying
+/// exponentials only).
 ///
 /// ## Truncation bound
 /// For `n > N`, `P(n) >= kappa n^6` with
 /// `kappa = 1 - (A1 + mu^2)/(N+1)^2 - |B|/(N+1)^4 - mu^2 A2/(N+1)^6` (each ratio falls with
-/// `n`; required `> 0`), and `sum_{n>N} n^-p <= N^(1-p)/(p-1)`, so for every `theta1`
+/// `n`; required `> 0`), `D~(n) >= n^4`, and `sum_{n>N} n^-p <= N^(1-p)/(p-1)`, so for every
+/// `theta1`
 ///
 /// ```text
-/// |z - z_N|   <= (2|P*|/pi)          [A1 N^-5/5 + |B| N^-7/7 + mu^2 A2 N^-9/9] / kappa
-/// |psi - psi_N| <= (2|P*|/pi) |A3/A5| [(A1 + mu^2) N^-6/6 + |B| N^-8/8 + mu^2 A2 N^-10/10] / kappa
+/// |z - z_N|     <= (2|P*|/pi)          [A1 N^-5/5 + |beta - B| N^-7/7 + mu^2 |A2 - beta| N^-9/9] / kappa
+/// |psi - psi_N| <= (2|P*|/pi) |A3/A5| [(A1 + mu^2) N^-6/6 + |beta - B| N^-8/8 + mu^2 A2 N^-10/10] / kappa
 /// ```
 ///
 /// [`RingSeries::new`] takes the smallest `N` for which both bounds are within the tolerance
-/// (about 1300 terms for `1e-16 |P*|` on the paper's model). Rounding in the sum (compensated)
+/// (about 1500 terms for `1e-16 |P*|` on the paper's model). Rounding in the sum (compensated)
 /// is not included in the bound; it is of order `1e-16 |P*|`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RingSeries {
@@ -63,23 +75,43 @@ fn bounds(c: &Coefficients, n: u64) -> Option<(f64, f64)> {
     if n == 0 {
         return (scale == 0.0).then_some((0.0, 0.0));
     }
-    let (a1, mu2, b) = (c.a1, c.mu2, big_b(c).abs());
+    let (a1, mu2, b) = (c.a1, c.mu2, big_b(c));
+    let beta = beta(c);
     let m = (n + 1) as f64;
     let m2 = m * m;
-    let kappa = 1.0 - (a1 + mu2) / m2 - b / (m2 * m2) - mu2 * c.a2 / (m2 * m2 * m2);
+    let kappa = 1.0 - (a1 + mu2) / m2 - b.abs() / (m2 * m2) - mu2 * c.a2 / (m2 * m2 * m2);
     if !(kappa > 0.0) {
         return None;
     }
-    let nf = n as f64;
+    let (nf, d) = (n as f64, (beta - b).abs());
     let p = |e: i32| nf.powi(-e);
-    let tz = (a1 * p(5) / 5.0 + b * p(7) / 7.0 + mu2 * c.a2 * p(9) / 9.0) / kappa;
-    let tp = ((a1 + mu2) * p(6) / 6.0 + b * p(8) / 8.0 + mu2 * c.a2 * p(10) / 10.0) / kappa;
+    let tz = (a1 * p(5) / 5.0 + d * p(7) / 7.0 + mu2 * (c.a2 - beta).abs() * p(9) / 9.0) / kappa;
+    let tp = ((a1 + mu2) * p(6) / 6.0 + d * p(8) / 8.0 + mu2 * c.a2 * p(10) / 10.0) / kappa;
     Some((scale * tz, scale * (c.a3 / c.a5).abs() * tp))
 }
 
 /// `B = A2 + mu^2 A1 + A3^2/A5`.
 fn big_b(c: &Coefficients) -> f64 {
     c.a2 + c.mu2 * c.a1 + c.a3 * c.a3 / c.a5
+}
+
+/// `beta = max(A2 + A3^2/A5, 1)`, the constant of the comparison `D~(n) = n^4 + beta`.
+fn beta(c: &Coefficients) -> f64 {
+    (c.a2 + c.a3 * c.a3 / c.a5).max(1.0)
+}
+
+/// `Gz(t)` and `Gpsi(t)` for `0 <= t <= pi` (see [`RingSeries`]).
+fn comparison_sums(beta: f64, t: f64) -> (f64, f64) {
+    let rb = beta.sqrt();
+    let x = Complex64::new(0.0, rb);
+    let s = sqrt(-x);
+    let den = -expm1(-2.0 * PI * s);
+    let (a, b) = ((-s * t).exp(), (s * (t - 2.0 * PI)).exp());
+    let cosh_ratio = (a + b) / den;
+    let sinh_ratio = (a - b) / den;
+    let gz = (PI * cosh_ratio / (2.0 * s) + 1.0 / (2.0 * x)).im / rb;
+    let gpsi = (0.5 * (PI - t) - (x * PI * sinh_ratio / 2.0).im / rb) / beta;
+    (gz, gpsi)
 }
 
 impl RingSeries {
@@ -122,6 +154,28 @@ impl RingSeries {
         Self::with_terms(c, n)
     }
 
+    /// As [`RingSeries::new`] with the tolerance relative to [`RingSeries::deflection_scale`]:
+    /// `tol = rel * deflection_scale(c)` (or any positive tolerance when `P* = 0`).
+    ///
+    /// # Errors
+    /// As [`RingSeries::new`]; [`AnalyticError::InvalidTolerance`] unless `rel` is finite and
+    /// `> 0`.
+    pub fn with_relative_tolerance(c: &Coefficients, rel: f64) -> Result<Self, AnalyticError> {
+        if !(rel.is_finite() && rel > 0.0) {
+            return Err(AnalyticError::InvalidTolerance { tol: rel });
+        }
+        let scale = Self::deflection_scale(c);
+        Self::new(c, if scale > 0.0 { rel * scale } else { rel })
+    }
+
+    /// An estimate of the load-point deflection `|z(0) - z_p|` from the comparison ring
+    /// `D~(n) = n^4 + beta`: `(|P*|/pi) (1/A2 + 2 Gz(0))`. Exact when `D = D~`; a scale for
+    /// relative tolerances.
+    pub fn deflection_scale(c: &Coefficients) -> f64 {
+        let (gz, _) = comparison_sums(beta(c), 0.0);
+        c.pstar.abs() / PI * (1.0 / c.a2 + 2.0 * gz)
+    }
+
     /// The series truncated after exactly `n` terms. Its bounds ([`RingSeries::bound_z`]) are
     /// infinite if `n` is too small for them to hold.
     ///
@@ -129,6 +183,7 @@ impl RingSeries {
     /// [`AnalyticError::ModalResonance`] where `D(n) = 0` to rounding for some `n <= terms`.
     pub fn with_terms(c: &Coefficients, terms: u64) -> Result<Self, AnalyticError> {
         let b = big_b(c);
+        let beta = beta(c);
         let len = usize::try_from(terms).unwrap_or(usize::MAX);
         let mut r = Vec::with_capacity(len);
         let mut s = Vec::with_capacity(len);
@@ -145,8 +200,10 @@ impl RingSeries {
                     stiffness: pn,
                 });
             }
-            r.push(head / (n4 * pn));
-            s.push((head + c.mu2 * n4) / (n4 * n * pn));
+            let dt = n4 + beta;
+            let lead = (beta - b) * n2;
+            r.push((c.a1 * n4 + lead + c.mu2 * (c.a2 - beta)) / (pn * dt));
+            s.push(((c.a1 + c.mu2) * n4 + lead + c.mu2 * c.a2) / (n * pn * dt));
         }
         let (bound_z, bound_psi) = bounds(c, terms).unwrap_or((f64::INFINITY, f64::INFINITY));
         Ok(Self {
@@ -192,13 +249,10 @@ impl RingSeries {
             ps.add(sn * e.im);
             e *= rot;
         }
-        let pi2 = PI * PI;
-        // Horner forms of the two Kummer sums.
-        let k4 = pi2 * pi2 / 90.0 + u * u * (-pi2 / 12.0 + u * (PI / 12.0 - u / 48.0));
-        let k5 = u * (pi2 * pi2 / 90.0 + u * u * (-pi2 / 36.0 + u * (PI / 48.0 - u / 240.0)));
+        let (gz, gpsi) = comparison_sums(beta(c), u);
         let scale = 2.0 * c.pstar / PI;
-        let z = c.a4 / c.a2 + c.pstar / (PI * c.a2) + scale * (k4 + zs.value());
-        let psi = sign * scale * (c.a3 / c.a5) * (k5 + ps.value());
+        let z = c.a4 / c.a2 + c.pstar / (PI * c.a2) + scale * (gz + zs.value());
+        let psi = sign * scale * (c.a3 / c.a5) * (gpsi + ps.value());
         (z, psi)
     }
 
