@@ -100,8 +100,10 @@ impl Ring {
     /// | mass per area `rho h` | 1.51e-5 lb s^2/in^3 |
     /// | width `b` | 1 in (not stated; inferred from Table 1) |
     ///
-    /// Derived: `E = 55 / h^3` = 1.304e5 psi, `rho = 1.51e-5 / h` = 2.014e-4 lb s^2/in^4,
-    /// `kbar` = 0.04146, `P*/P` = 1.638 per lb, `wbar^2` = 4.068e-5 at 400 rpm.
+    /// Derived: `h` = 0.07499 in, `E = 55 / h^3` = 1.304e5 psi, `rho = 1.51e-5 / h` =
+    /// 2.014e-4 lb s^2/in^4, `P*/P` = 1.638 per lb, `wbar^2` = 4.068e-5 at 400 rpm, and
+    /// `kbar` = 0.041454 (MATH.md prints 0.04146, which follows from `h` rounded to 0.0750 in;
+    /// this preset keeps the printed `alpha^2` exact instead).
     pub fn dodge1965() -> Self {
         let radius_in = 3.875;
         let alpha2 = 3.121e-5;
