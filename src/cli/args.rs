@@ -1,0 +1,120 @@
+//! Command-line arguments (clap derive). `solve`'s names are the scripting contract.
+
+use crate::routes::Method;
+use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
+
+/// Verification studies of Dodge's (1965) rotating-ring tire model.
+#[derive(Debug, Parser)]
+#[command(name = "ringstiff", version, about)]
+pub struct Cli {
+    /// What to run; with none, `solve` on the paper's model at 400 rpm.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Solve the ring at a set of angles by one method.
+    Solve(SolveArgs),
+    /// The paper's Table 1 (400 rpm) beside Eq. 15 and the complete ring.
+    Table1(Table1Args),
+}
+
+/// A named physical model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Preset {
+    /// The paper's experimental model (MATH.md section 8).
+    Dodge1965,
+}
+
+/// `ringstiff solve`: either a preset with physical overrides (the default: `--preset dodge1965`)
+/// or the four dimensionless groups.
+#[derive(Debug, Clone, Args)]
+#[command(group(
+    ArgGroup::new("physical")
+        .multiple(true)
+        .args(["preset", "rpm", "load_lb", "radius_in", "thickness_in", "width_in", "modulus_psi",
+               "density_lb_s2_in4", "foundation_lb_in3"])
+        .conflicts_with("dimensionless")
+))]
+#[command(group(
+    ArgGroup::new("dimensionless").multiple(true).args(["alpha2", "wbar2", "kbar", "pstar"])
+))]
+pub struct SolveArgs {
+    /// Physical model to start from (default when no groups are given).
+    #[arg(long, value_enum)]
+    pub preset: Option<Preset>,
+    /// Spin speed, rpm (default 400).
+    #[arg(long, allow_negative_numbers = true)]
+    pub rpm: Option<f64>,
+    /// Point load, lb, outward positive (default -1: 1 lb inward).
+    #[arg(long, allow_negative_numbers = true)]
+    pub load_lb: Option<f64>,
+    /// Band radius a0, in.
+    #[arg(long, allow_negative_numbers = true)]
+    pub radius_in: Option<f64>,
+    /// Band thickness h, in.
+    #[arg(long, allow_negative_numbers = true)]
+    pub thickness_in: Option<f64>,
+    /// Band width b, in.
+    #[arg(long, allow_negative_numbers = true)]
+    pub width_in: Option<f64>,
+    /// Extension modulus E, psi.
+    #[arg(long, allow_negative_numbers = true)]
+    pub modulus_psi: Option<f64>,
+    /// Band density rho, lb s^2/in^4.
+    #[arg(long, allow_negative_numbers = true)]
+    pub density_lb_s2_in4: Option<f64>,
+    /// Foundation modulus k, lb/in^3.
+    #[arg(long, allow_negative_numbers = true)]
+    pub foundation_lb_in3: Option<f64>,
+    /// alpha^2 = h^2/(12 a0^2) (with --wbar2, --kbar, --pstar).
+    #[arg(long, allow_negative_numbers = true, requires_all = ["wbar2", "kbar", "pstar"])]
+    pub alpha2: Option<f64>,
+    /// wbar^2 = Omega^2 a0^2 rho/E.
+    #[arg(long, allow_negative_numbers = true, requires_all = ["alpha2", "kbar", "pstar"])]
+    pub wbar2: Option<f64>,
+    /// kbar = k a0^2/(E h).
+    #[arg(long, allow_negative_numbers = true, requires_all = ["alpha2", "wbar2", "pstar"])]
+    pub kbar: Option<f64>,
+    /// P* = 6 a0^2 P/(b E h^3) (inward loads negative).
+    #[arg(long, allow_negative_numbers = true, requires_all = ["alpha2", "wbar2", "kbar"])]
+    pub pstar: Option<f64>,
+    /// Angles from the load point, radians, comma-separated (default 0, pi/16, pi/8, pi/4,
+    /// pi/2, 3pi/4, pi). Reduced to [-pi, pi].
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub theta: Option<Vec<f64>>,
+    /// Solution method.
+    #[arg(long, value_enum, default_value_t = Method::RingClosed)]
+    pub method: Method,
+    /// Repeat the solve N times (the reported time is the median).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    pub repeat: u32,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `ringstiff table1`.
+#[derive(Debug, Clone, Args)]
+pub struct Table1Args {
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl SolveArgs {
+    /// The arguments of a bare `ringstiff solve` (the default job).
+    pub fn defaults() -> Self {
+        match Cli::parse_from(["ringstiff", "solve"]).command {
+            Some(Command::Solve(a)) => a,
+            _ => unreachable!("`solve` parses to Command::Solve"),
+        }
+    }
+
+    /// `true` if the four dimensionless groups were given.
+    pub fn uses_groups(&self) -> bool {
+        self.alpha2.is_some()
+    }
+}

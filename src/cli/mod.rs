@@ -1,0 +1,23 @@
+//! The command line: arguments, the `solve` and `table1` jobs, and their errors.
+
+pub mod args;
+pub mod error;
+pub mod solve;
+pub mod table1;
+
+pub use args::{Cli, Command, Preset, SolveArgs, Table1Args};
+pub use error::CliError;
+
+use std::io::Write;
+
+/// Runs a parsed command line, writing its output to `out`.
+///
+/// # Errors
+/// [`CliError`] for bad input (naming the flag, the value and why) or a failed write.
+pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
+    match cli.command {
+        None => solve::run(&SolveArgs::defaults(), out),
+        Some(Command::Solve(a)) => solve::run(&a, out),
+        Some(Command::Table1(a)) => table1::run(&a, out),
+    }
+}

@@ -1,0 +1,141 @@
+//! `ringstiff table1`: the paper's Table 1 beside Eq. 15 and the complete ring.
+
+use crate::cli::args::Table1Args;
+use crate::cli::error::CliError;
+use crate::output::table::TextTable;
+use crate::routes::{run_route, Method, RouteOptions};
+use serde::Serialize;
+use shell::{Load, Model, Ring, Speed};
+use std::io::Write;
+
+/// Dodge (1965), Table 1: point load (lb, outward positive) and measured deflection (in) at
+/// 400 rpm, on the experimental model (MATH.md section 8). The dial gauge was set while running.
+pub const TABLE1: [(f64, f64); 9] = [
+    (-1.0, -0.021),
+    (-2.0, -0.041),
+    (-3.0, -0.061),
+    (-4.0, -0.079),
+    (-5.0, -0.095),
+    (-6.0, -0.119),
+    (-7.0, -0.145),
+    (-8.0, -0.171),
+    (-9.0, -0.198),
+];
+
+/// The speed of Table 1, rpm.
+pub const TABLE1_RPM: f64 = 400.0;
+
+/// One row: load, measurement, and the two predictions of `a0 (z(0) - z_p)`.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Table1Row {
+    /// Load, lb.
+    pub load_lb: f64,
+    /// Measured deflection, in.
+    pub measured_in: f64,
+    /// Eq. 15, in.
+    pub eq15_in: f64,
+    /// The complete ring (closed form), in.
+    pub ring_closed_in: f64,
+}
+
+/// The whole comparison.
+#[derive(Debug, Clone, Serialize)]
+pub struct Table1Report {
+    /// Speed, rpm.
+    pub rpm: f64,
+    /// What is compared.
+    pub quantity: &'static str,
+    /// The rows.
+    pub rows: Vec<Table1Row>,
+    /// Least-squares slope through the origin of the measurements, in/lb.
+    pub measured_in_per_lb: f64,
+    /// Eq. 15's deflection per lb.
+    pub eq15_in_per_lb: f64,
+    /// The complete ring's deflection per lb.
+    pub ring_closed_in_per_lb: f64,
+}
+
+fn deflection(method: Method, load_lb: f64) -> Result<f64, CliError> {
+    let ring = Ring::dodge1965();
+    let speed = Speed::from_rpm(TABLE1_RPM).map_err(|e| CliError::model(e, true))?;
+    let load = Load::from_lb(load_lb).map_err(|e| CliError::model(e, true))?;
+    let g = Model::new(ring, speed, load)
+        .groups()
+        .map_err(|e| CliError::model(e, true))?;
+    let r = run_route(method, &g, &[0.0], &RouteOptions::default()).map_err(|source| {
+        CliError::Route {
+            method: method.name(),
+            source,
+        }
+    })?;
+    Ok(ring.inch_pound().radius_in * (r.z[0] - r.z_particular))
+}
+
+/// Builds the comparison.
+///
+/// # Errors
+/// [`CliError::Route`] if a route fails (it does not for the paper's model).
+pub fn table1() -> Result<Table1Report, CliError> {
+    let mut rows = Vec::new();
+    for (load_lb, measured_in) in TABLE1 {
+        rows.push(Table1Row {
+            load_lb,
+            measured_in,
+            eq15_in: deflection(Method::Eq15, load_lb)?,
+            ring_closed_in: deflection(Method::RingClosed, load_lb)?,
+        });
+    }
+    let sxx: f64 = rows.iter().map(|r| r.load_lb * r.load_lb).sum();
+    let sxy: f64 = rows.iter().map(|r| r.load_lb * r.measured_in).sum();
+    Ok(Table1Report {
+        rpm: TABLE1_RPM,
+        quantity: "a0 (z(0) - z_p), in",
+        measured_in_per_lb: sxy / sxx,
+        eq15_in_per_lb: -deflection(Method::Eq15, -1.0)?,
+        ring_closed_in_per_lb: -deflection(Method::RingClosed, -1.0)?,
+        rows,
+    })
+}
+
+/// `ringstiff table1`.
+///
+/// # Errors
+/// [`CliError`] if a route or a write fails.
+pub fn run(a: &Table1Args, out: &mut dyn Write) -> Result<(), CliError> {
+    let rep = table1()?;
+    if a.json {
+        serde_json::to_writer(&mut *out, &rep)?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    writeln!(
+        out,
+        "Dodge (1965) Table 1 at {} rpm: load-point deflection a0 (z(0) - z_p), inches",
+        rep.rpm
+    )?;
+    let mut t = TextTable::new([
+        "load [lb]",
+        "measured",
+        "Eq. 15",
+        "complete ring",
+        "Eq. 15 / measured",
+        "ring / measured",
+    ]);
+    for r in &rep.rows {
+        t.row(vec![
+            format!("{:.0}", r.load_lb),
+            format!("{:.3}", r.measured_in),
+            format!("{:.4}", r.eq15_in),
+            format!("{:.4}", r.ring_closed_in),
+            format!("{:.3}", r.eq15_in / r.measured_in),
+            format!("{:.3}", r.ring_closed_in / r.measured_in),
+        ]);
+    }
+    out.write_all(t.render().as_bytes())?;
+    writeln!(
+        out,
+        "per lb: measured {:.5} in (least squares through 0), Eq. 15 {:.5} in, complete ring {:.5} in",
+        rep.measured_in_per_lb, rep.eq15_in_per_lb, rep.ring_closed_in_per_lb
+    )?;
+    Ok(())
+}

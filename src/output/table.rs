@@ -1,0 +1,55 @@
+//! A plain-text table with right-aligned columns.
+
+use std::fmt::Write;
+
+/// Rows of preformatted cells under a header.
+#[derive(Debug, Clone, Default)]
+pub struct TextTable {
+    headers: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl TextTable {
+    /// A table with these column headers.
+    pub fn new<S: Into<String>>(headers: impl IntoIterator<Item = S>) -> Self {
+        Self {
+            headers: headers.into_iter().map(Into::into).collect(),
+            rows: Vec::new(),
+        }
+    }
+
+    /// Appends a row (as many cells as headers).
+    pub fn row(&mut self, cells: Vec<String>) {
+        self.rows.push(cells);
+    }
+
+    /// Renders with two spaces between columns, each as wide as its widest cell.
+    pub fn render(&self) -> String {
+        let n = self.headers.len();
+        let mut width: Vec<usize> = self.headers.iter().map(|h| h.len()).collect();
+        for r in &self.rows {
+            for (w, c) in width.iter_mut().zip(r) {
+                *w = (*w).max(c.len());
+            }
+        }
+        let mut s = String::new();
+        let line = |s: &mut String, cells: &[String]| {
+            let parts: Vec<String> = (0..n)
+                .map(|i| format!("{:>w$}", cells.get(i).map_or("", |c| c.as_str()), w = width[i]))
+                .collect();
+            let _ = writeln!(s, "  {}", parts.join("  "));
+        };
+        line(&mut s, &self.headers);
+        let rule: Vec<String> = width.iter().map(|w| "-".repeat(*w)).collect();
+        line(&mut s, &rule);
+        for r in &self.rows {
+            line(&mut s, r);
+        }
+        s
+    }
+}
+
+/// A number in scientific notation with `digits` significant digits.
+pub fn sci(x: f64, digits: usize) -> String {
+    format!("{:.*e}", digits.saturating_sub(1), x)
+}
