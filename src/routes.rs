@@ -176,13 +176,25 @@ pub fn run_route(
         Method::Eq15 => {
             let e = Eq15::new(&c)?;
             let z = thetas.iter().map(|t| e.z(*t)).collect();
-            (z, None, e.integral_of_z(), e.closure_gap(), Some(*e.roots()))
+            (
+                z,
+                None,
+                e.integral_of_z(),
+                e.closure_gap(),
+                Some(*e.roots()),
+            )
         }
         Method::RingClosed => {
             let r = RingClosed::new(&c)?;
             let z = thetas.iter().map(|t| r.z(*t)).collect();
             let psi = thetas.iter().map(|t| r.psi(*t)).collect();
-            (z, Some(psi), r.integral_of_z(), r.closure_gap(), Some(*r.roots()))
+            (
+                z,
+                Some(psi),
+                r.integral_of_z(),
+                r.closure_gap(),
+                Some(*r.roots()),
+            )
         }
         Method::RingSeries => {
             let s = RingSeries::with_relative_tolerance(&c, options.series_rel_tol)?;
@@ -196,11 +208,19 @@ pub fn run_route(
     };
     diagnostics.solve_seconds = start.elapsed().as_secs_f64();
     let name = method.name();
-    let bad = |quantity| Err(RouteError::NonFinite { method: name, quantity });
+    let bad = |quantity| {
+        Err(RouteError::NonFinite {
+            method: name,
+            quantity,
+        })
+    };
     if !z.iter().all(|v: &f64| v.is_finite()) {
         return bad("z");
     }
-    if !psi.as_ref().is_none_or(|p: &Vec<f64>| p.iter().all(|v| v.is_finite())) {
+    if !psi
+        .as_ref()
+        .is_none_or(|p: &Vec<f64>| p.iter().all(|v| v.is_finite()))
+    {
         return bad("psi");
     }
     if !closure_gap.is_finite() || !integral_of_z.is_finite() {

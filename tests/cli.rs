@@ -23,7 +23,11 @@ fn json(args: &[&str]) -> Value {
 }
 
 fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
 }
 
 fn reference() -> Value {
@@ -39,7 +43,10 @@ fn reference() -> Value {
 fn no_arguments_prints_the_default_table() {
     let (code, out, err) = run(&[]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("ring-closed") && out.contains("400 rpm"), "{out}");
+    assert!(
+        out.contains("ring-closed") && out.contains("400 rpm"),
+        "{out}"
+    );
     assert!(out.contains("load-point deflection") && !out.contains("NaN"));
 }
 
@@ -62,7 +69,10 @@ fn solve_json_has_the_contract_fields() {
         let p = &v["physical"];
         assert_eq!(floats(&p["w_in"]).len(), theta.len());
         assert_eq!(floats(&p["w_m"]).len(), theta.len());
-        assert!(p["load_point_deflection_in"].is_number() && p["dynamic_stiffness_lb_per_in"].is_number());
+        assert!(
+            p["load_point_deflection_in"].is_number()
+                && p["dynamic_stiffness_lb_per_in"].is_number()
+        );
         // MATH.md section 8: 0.0207 in (Eq. 15) and 0.0194 in (complete ring) per lb at 400 rpm.
         let d = p["load_point_deflection_in"].as_f64().unwrap();
         let want = if method == "eq15" { -0.0207 } else { -0.0194 };
@@ -87,15 +97,41 @@ fn groups_input_reproduces_the_reference_cases() {
     let r = reference();
     for case in r["cases"].as_array().unwrap() {
         let s = |k: &str| case[k].as_str().unwrap().to_string();
-        let theta: Vec<String> = case["theta"].as_array().unwrap().iter().map(|t| t.as_str().unwrap().to_string()).collect();
+        let theta: Vec<String> = case["theta"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t.as_str().unwrap().to_string())
+            .collect();
         let theta = theta.join(",");
-        for (method, key) in [("eq15", "z_eq15"), ("ring-closed", "z_complete_ring"), ("ring-series", "z_complete_ring")] {
+        for (method, key) in [
+            ("eq15", "z_eq15"),
+            ("ring-closed", "z_complete_ring"),
+            ("ring-series", "z_complete_ring"),
+        ] {
             let v = json(&[
-                "solve", "--alpha2", &s("alpha2"), "--wbar2", &s("wbar2"), "--kbar", &s("kbar"),
-                "--pstar", &s("pstar"), "--theta", &theta, "--method", method, "--json",
+                "solve",
+                "--alpha2",
+                &s("alpha2"),
+                "--wbar2",
+                &s("wbar2"),
+                "--kbar",
+                &s("kbar"),
+                "--pstar",
+                &s("pstar"),
+                "--theta",
+                &theta,
+                "--method",
+                method,
+                "--json",
             ]);
             assert!(v.get("physical").is_none());
-            let want: Vec<f64> = case[key].as_array().unwrap().iter().map(|x| x.as_str().unwrap().parse().unwrap()).collect();
+            let want: Vec<f64> = case[key]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_str().unwrap().parse().unwrap())
+                .collect();
             for (z, w) in floats(&v["z"]).iter().zip(&want) {
                 assert!((z - w).abs() <= 1e-12 * w.abs(), "{method}: {z} vs {w}");
             }
@@ -118,7 +154,14 @@ fn series_works_at_rest_and_reports_its_bound() {
 #[test]
 fn physical_overrides_change_the_answer() {
     let base = json(&["solve", "--json"]);
-    let stiff = json(&["solve", "--json", "--foundation-lb-in3", "2700", "--load-lb", "-2"]);
+    let stiff = json(&[
+        "solve",
+        "--json",
+        "--foundation-lb-in3",
+        "2700",
+        "--load-lb",
+        "-2",
+    ]);
     let d = |v: &Value| v["physical"]["load_point_deflection_in"].as_f64().unwrap();
     assert!(d(&stiff).abs() < d(&base).abs());
     assert_eq!(stiff["physical"]["load_lb"], -2.0);
@@ -132,8 +175,19 @@ fn bad_input_is_one_line_naming_the_input() {
         (&["solve", "--modulus-psi", "nan"], "--modulus-psi"),
         (&["solve", "--theta", "0,inf"], "--theta"),
         (&["solve", "--alpha2", "1e-5"], "--wbar2"),
-        (&["solve", "--alpha2", "3e-5", "--wbar2", "1.5", "--kbar", "0.04", "--pstar", "-1"], "--wbar2"),
-        (&["solve", "--alpha2", "3e-5", "--wbar2", "1e-5", "--kbar", "0.04", "--pstar", "-1", "--rpm", "3"], "--rpm"),
+        (
+            &[
+                "solve", "--alpha2", "3e-5", "--wbar2", "1.5", "--kbar", "0.04", "--pstar", "-1",
+            ],
+            "--wbar2",
+        ),
+        (
+            &[
+                "solve", "--alpha2", "3e-5", "--wbar2", "1e-5", "--kbar", "0.04", "--pstar", "-1",
+                "--rpm", "3",
+            ],
+            "--rpm",
+        ),
         (&["solve", "--method", "bogus"], "--method"),
         (&["solve", "--rpm", "abc"], "--rpm"),
         (&["solve", "--repeat", "0"], "--repeat"),
@@ -148,8 +202,14 @@ fn bad_input_is_one_line_naming_the_input() {
     }
     // Out of a route's regime: the route says why.
     for (args, says) in [
-        (&["solve", "--rpm", "0", "--method", "eq15"][..], "Omega = 0"),
-        (&["solve", "--rpm", "4000", "--method", "ring-closed"][..], "critical speed"),
+        (
+            &["solve", "--rpm", "0", "--method", "eq15"][..],
+            "Omega = 0",
+        ),
+        (
+            &["solve", "--rpm", "4000", "--method", "ring-closed"][..],
+            "critical speed",
+        ),
     ] {
         let (code, _, err) = run(args);
         assert_ne!(code, 0);
@@ -165,7 +225,10 @@ fn table1_json_compares_the_paper() {
     for (i, r) in rows.iter().enumerate() {
         let load = r["load_lb"].as_f64().unwrap();
         assert_eq!(load, -(i as f64 + 1.0));
-        let (e, c) = (r["eq15_in"].as_f64().unwrap(), r["ring_closed_in"].as_f64().unwrap());
+        let (e, c) = (
+            r["eq15_in"].as_f64().unwrap(),
+            r["ring_closed_in"].as_f64().unwrap(),
+        );
         // Linear in the load, Eq. 15 about 7% above the complete ring (MATH.md section 7).
         assert!((e / c - 1.07).abs() < 0.005, "{e} {c}");
         assert!((e - load * 0.02074).abs() < 1e-4 * load.abs());

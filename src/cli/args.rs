@@ -16,7 +16,7 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Solve the ring at a set of angles by one method.
-    Solve(SolveArgs),
+    Solve(Box<SolveArgs>),
     /// The paper's Table 1 (400 rpm) beside Eq. 15 and the complete ring.
     Table1(Table1Args),
 }
@@ -108,7 +108,7 @@ impl SolveArgs {
     /// The arguments of a bare `ringstiff solve` (the default job).
     pub fn defaults() -> Self {
         match Cli::parse_from(["ringstiff", "solve"]).command {
-            Some(Command::Solve(a)) => a,
+            Some(Command::Solve(a)) => *a,
             _ => unreachable!("`solve` parses to Command::Solve"),
         }
     }

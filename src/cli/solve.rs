@@ -146,7 +146,11 @@ pub fn run(a: &SolveArgs, out: &mut dyn Write) -> Result<(), CliError> {
         Problem::Groups(_) => None,
     };
     let report = SolveReport {
-        input: if physical.is_some() { "preset" } else { "groups" },
+        input: if physical.is_some() {
+            "preset"
+        } else {
+            "groups"
+        },
         theta: &thetas,
         result: &result,
         groups: GroupsReport::from(&groups),
@@ -166,7 +170,11 @@ pub fn run(a: &SolveArgs, out: &mut dyn Write) -> Result<(), CliError> {
 pub fn render(r: &SolveReport<'_>) -> String {
     let res = r.result;
     let g = &r.groups;
-    let mut s = format!("ringstiff solve --method {}: {}\n", res.method.name(), res.method.describe());
+    let mut s = format!(
+        "ringstiff solve --method {}: {}\n",
+        res.method.name(),
+        res.method.describe()
+    );
     if let Some(p) = &r.physical {
         let ip = &p.ring.inch_pound;
         s += &format!(
@@ -177,14 +185,22 @@ pub fn render(r: &SolveReport<'_>) -> String {
     }
     s += &format!(
         "groups: alpha^2 = {}  wbar^2 = {}  kbar = {}  P* = {}\n",
-        sci(g.alpha2, 6), sci(g.wbar2, 6), sci(g.kbar, 6), sci(g.pstar, 6)
+        sci(g.alpha2, 6),
+        sci(g.wbar2, 6),
+        sci(g.kbar, 6),
+        sci(g.pstar, 6)
     );
     s += &format!("regime: {}", res.regime);
     if let Some(c) = r.physical.as_ref().and_then(|p| p.critical_rpm) {
         s += &format!(" (critical speed {c:.1} rpm)");
     }
     if let Some(q) = &res.roots {
-        s += &format!("; roots b1 = {}, a2 = {}, b2 = {}", sci(q.b1, 9), sci(q.a2, 9), sci(q.b2, 9));
+        s += &format!(
+            "; roots b1 = {}, a2 = {}, b2 = {}",
+            sci(q.b1, 9),
+            sci(q.a2, 9),
+            sci(q.b2, 9)
+        );
     }
     s += "\n\n";
     let mut headers = vec!["theta [rad]", "theta [deg]", "z = w/a0"];
@@ -197,7 +213,11 @@ pub fn render(r: &SolveReport<'_>) -> String {
     let mut t = TextTable::new(headers);
     for (i, th) in r.theta.iter().enumerate() {
         let z = res.z[i];
-        let mut row = vec![format!("{th:.6}"), format!("{:.3}", th.to_degrees()), sci(z, 10)];
+        let mut row = vec![
+            format!("{th:.6}"),
+            format!("{:.3}", th.to_degrees()),
+            sci(z, 10),
+        ];
         if let Some(p) = &res.psi {
             row.push(sci(p[i], 10));
         }
@@ -217,8 +237,12 @@ pub fn render(r: &SolveReport<'_>) -> String {
                 p.load_point_deflection_in,
                 sci(p.load_point_deflection_m, 6)
             );
-            if let (Some(k), Some(kn)) = (p.dynamic_stiffness_lb_per_in, p.dynamic_stiffness_n_per_m) {
-                s += &format!("dynamic stiffness P / (a0 (z(0) - z_p)) = {k:.4} lb/in ({kn:.1} N/m)\n");
+            if let (Some(k), Some(kn)) =
+                (p.dynamic_stiffness_lb_per_in, p.dynamic_stiffness_n_per_m)
+            {
+                s += &format!(
+                    "dynamic stiffness P / (a0 (z(0) - z_p)) = {k:.4} lb/in ({kn:.1} N/m)\n"
+                );
             }
             s += &format!(
                 "closure gap a0 * integral(psi') = {} in\n",

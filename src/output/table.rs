@@ -35,7 +35,13 @@ impl TextTable {
         let mut s = String::new();
         let line = |s: &mut String, cells: &[String]| {
             let parts: Vec<String> = (0..n)
-                .map(|i| format!("{:>w$}", cells.get(i).map_or("", |c| c.as_str()), w = width[i]))
+                .map(|i| {
+                    format!(
+                        "{:>w$}",
+                        cells.get(i).map_or("", |c| c.as_str()),
+                        w = width[i]
+                    )
+                })
                 .collect();
             let _ = writeln!(s, "  {}", parts.join("  "));
         };

@@ -65,17 +65,17 @@ impl CubicRoots {
             discriminant,
         };
         let q1 = polish_real(c, real_root(c.h1, c.h2, c.h3));
-        if !(q1 < 0.0) {
+        if q1.is_nan() || q1 >= 0.0 {
             return Err(not_sub);
         }
         let sum = -(c.h1 + q1);
         let product = c.h2 + q1 * (c.h1 + q1);
         let im2 = product - 0.25 * sum * sum;
-        if !(im2 > 0.0) {
+        if im2.is_nan() || im2 <= 0.0 {
             return Err(not_sub);
         }
         let q2 = polish_complex(c, Complex64::new(0.5 * sum, im2.sqrt()));
-        if !(q2.im > 0.0) {
+        if q2.im.is_nan() || q2.im <= 0.0 {
             return Err(not_sub);
         }
         let q = sqrt(q2);

@@ -80,7 +80,7 @@ fn bounds(c: &Coefficients, n: u64) -> Option<(f64, f64)> {
     let m = (n + 1) as f64;
     let m2 = m * m;
     let kappa = 1.0 - (a1 + mu2) / m2 - b.abs() / (m2 * m2) - mu2 * c.a2 / (m2 * m2 * m2);
-    if !(kappa > 0.0) {
+    if kappa.is_nan() || kappa <= 0.0 {
         return None;
     }
     let (nf, d) = (n as f64, (beta - b).abs());
@@ -194,7 +194,7 @@ impl RingSeries {
             let head = c.a1 * n4 - b * n2 + c.mu2 * c.a2;
             let pn = n4 * n2 - (c.mu2 * n4 + head);
             let scale = n4 * n2 + (c.a1 + c.mu2) * n4 + b.abs() * n2 + c.mu2 * c.a2;
-            if !(pn.abs() > 64.0 * f64::EPSILON * scale) {
+            if pn.is_nan() || pn.abs() <= 64.0 * f64::EPSILON * scale {
                 return Err(AnalyticError::ModalResonance {
                     n: k,
                     stiffness: pn,

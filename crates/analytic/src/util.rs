@@ -65,7 +65,7 @@ pub(crate) fn sqrt(z: Complex64) -> Complex64 {
 /// `true` if `|den|`, a difference of order-one quantities with an argument of size `arg`, is
 /// zero to rounding.
 pub(crate) fn vanishes(den: f64, arg: f64) -> bool {
-    !(den.abs() > 16.0 * f64::EPSILON * arg.abs().max(1.0))
+    den.is_nan() || den.abs() <= 16.0 * f64::EPSILON * arg.abs().max(1.0)
 }
 
 /// Neumaier's compensated sum.

@@ -87,19 +87,13 @@ proptest! {
         let c = Coefficients::new(&g0.with_wbar2(0.999 * f).unwrap());
         let sub = c.regime() == Regime::Subcritical;
         let finite = |v: f64| v.is_finite();
-        match Eq15::new(&c) {
-            Ok(e) => {
-                prop_assert!(sub);
-                prop_assert!((0..=8).all(|k| finite(e.z(PI * k as f64 / 8.0))) && finite(e.closure_gap()));
-            }
-            Err(_) => {}
+        if let Ok(e) = Eq15::new(&c) {
+            prop_assert!(sub);
+            prop_assert!((0..=8).all(|k| finite(e.z(PI * k as f64 / 8.0))) && finite(e.closure_gap()));
         }
-        match RingClosed::new(&c) {
-            Ok(r) => {
-                prop_assert!(sub);
-                prop_assert!((0..=8).all(|k| finite(r.z(PI * k as f64 / 8.0)) && finite(r.psi(PI * k as f64 / 8.0))));
-            }
-            Err(_) => {}
+        if let Ok(r) = RingClosed::new(&c) {
+            prop_assert!(sub);
+            prop_assert!((0..=8).all(|k| finite(r.z(PI * k as f64 / 8.0)) && finite(r.psi(PI * k as f64 / 8.0))));
         }
         if let Ok(s) = RingSeries::with_relative_tolerance(&c, 1e-12) {
             for k in 0..=8 {

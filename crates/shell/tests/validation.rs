@@ -11,7 +11,8 @@ fn preset_ip() -> InchPound {
 
 #[test]
 fn ring_rejects_non_finite_zero_and_negative_values() {
-    let fields: [(Parameter, fn(&mut InchPound) -> &mut f64); 6] = [
+    type Field = fn(&mut InchPound) -> &mut f64;
+    let fields: [(Parameter, Field); 6] = [
         (Parameter::Radius, |p| &mut p.radius_in),
         (Parameter::Thickness, |p| &mut p.thickness_in),
         (Parameter::Width, |p| &mut p.width_in),
