@@ -17,21 +17,55 @@ pub struct Basis {
     k: usize,
     points: Vec<f64>,
     weights: Vec<f64>,
-    /// `coef[s][i]`: coefficient of `t^i` in `L_s(t)`.
+    /// `coef[s][i]`: coefficient of `t^i` in `L_s(t)` (used for derivatives of `L_s` only).
     coef: Vec<Vec<f64>>,
+    /// Barycentric weights of the points.
+    bary: Vec<f64>,
+    /// An 8-point Gauss rule on `[0, 1]`, exact for the integrands of [`Basis::integral`].
+    quad: (Vec<f64>, Vec<f64>),
 }
 
 impl Basis {
-    /// The basis with `k` Gauss–Legendre points, `1 <= k <= 10`.
+    /// The basis with `k` Gauss–Legendre points, `1 <= k <= 9`.
     pub fn gauss(k: usize) -> Self {
         let (points, weights) = gauss_legendre_unit(k);
         let coef = (0..k).map(|s| lagrange_coefficients(&points, s)).collect();
+        let bary = (0..k)
+            .map(|j| {
+                1.0 / (0..k)
+                    .filter(|&i| i != j)
+                    .map(|i| points[j] - points[i])
+                    .product::<f64>()
+            })
+            .collect();
+        let quad = gauss_legendre_unit(8);
         Self {
             k,
             points,
             weights,
             coef,
+            bary,
+            quad,
         }
+    }
+
+    /// `L_s(t)` by the barycentric formula (stable for every `k`; the monomial form loses
+    /// about three digits per added point).
+    pub fn lagrange(&self, t: f64, s: usize) -> f64 {
+        let mut num = 0.0;
+        let mut den = 0.0;
+        for (j, (&tj, &wj)) in self.points.iter().zip(&self.bary).enumerate() {
+            let d = t - tj;
+            if d == 0.0 {
+                return if j == s { 1.0 } else { 0.0 };
+            }
+            let v = wj / d;
+            den += v;
+            if j == s {
+                num = v;
+            }
+        }
+        num / den
     }
 
     /// Number of collocation points per subinterval.
@@ -51,16 +85,18 @@ impl Basis {
 
     /// `J_q(t, s)`: the `q`-fold integral from 0 of `L_s`, at `t`. `q = 0` gives `L_s(t)`.
     pub fn integral(&self, q: usize, t: f64, s: usize) -> f64 {
-        // L_s(t) = sum_i a_i t^i  =>  J_q(t) = sum_i a_i t^(i+q) i! / (i+q)!.
-        let mut acc = 0.0;
-        for (i, &a) in self.coef[s].iter().enumerate().rev() {
-            let mut factor = 1.0;
-            for r in 1..=q {
-                factor /= (i + r) as f64;
-            }
-            acc = acc * t + a * factor;
+        if q == 0 {
+            return self.lagrange(t, s);
         }
-        acc * t.powi(q as i32)
+        // Cauchy's formula: J_q(t) = int_0^t (t - tau)^(q-1) / (q-1)! L_s(tau) dtau, a polynomial
+        // of degree q + k - 2 <= 15 in tau, integrated exactly by the 8-point rule.
+        let (nodes, weights) = &self.quad;
+        let mut acc = 0.0;
+        for (&g, &wg) in nodes.iter().zip(weights) {
+            let tau = t * g;
+            acc += wg * taylor(t - tau, q - 1) * self.lagrange(tau, s);
+        }
+        acc * t
     }
 
     /// `L_s^(d)(t)`: the `d`-th derivative of the Lagrange polynomial `L_s` at `t`.
@@ -165,7 +201,10 @@ mod tests {
                     .zip(b.weights())
                     .map(|(t, w)| w * t.powi(deg as i32))
                     .sum();
-                assert!((q - 1.0 / (deg as f64 + 1.0)).abs() < 1e-14, "k={k} deg={deg}");
+                assert!(
+                    (q - 1.0 / (deg as f64 + 1.0)).abs() < 1e-14,
+                    "k={k} deg={deg}"
+                );
             }
         }
     }
@@ -180,6 +219,31 @@ mod tests {
             }
             // J_1(1, s) equals the quadrature weight.
             assert!((b.integral(1, 1.0, s) - b.weights()[s]).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn repeated_integrals_reproduce_monomials() {
+        // sum_s t_s^i J_q(t, s) = q-fold integral of t^i = t^(i+q) i! / (i+q)!, for i < k.
+        for k in 1..=7 {
+            let b = Basis::gauss(k);
+            for q in 0..=7 {
+                for i in 0..k {
+                    for &t in &[0.25, 0.5, 1.0] {
+                        let v: f64 = (0..k)
+                            .map(|s| b.points()[s].powi(i as i32) * b.integral(q, t, s))
+                            .sum();
+                        let mut exact = t.powi((i + q) as i32);
+                        for r in 1..=q {
+                            exact /= (i + r) as f64;
+                        }
+                        assert!(
+                            (v - exact).abs() <= 1e-14 * exact.abs().max(1e-3),
+                            "k={k} q={q} i={i} t={t}: {v} vs {exact}"
+                        );
+                    }
+                }
+            }
         }
     }
 }

@@ -94,13 +94,24 @@ pub trait Conditions {
 
     /// Writes `dg/dY` (row-major, `count x Y.len()`) and `dg/dp` (`count x np`), zeroed on entry,
     /// and returns `true`; or `false` (the default) for finite differences.
-    fn jacobian(&self, _y: &EndValues<'_>, _p: &[f64], _dgdy: &mut [f64], _dgdp: &mut [f64]) -> bool {
+    fn jacobian(
+        &self,
+        _y: &EndValues<'_>,
+        _p: &[f64],
+        _dgdy: &mut [f64],
+        _dgdp: &mut [f64],
+    ) -> bool {
         false
     }
 
     /// Checks the conditions against the problem's orders, regions and parameter count before
     /// anything is evaluated. The default accepts everything.
-    fn check(&self, _orders: &[usize], _regions: usize, _parameters: usize) -> Result<(), BvpError> {
+    fn check(
+        &self,
+        _orders: &[usize],
+        _regions: usize,
+        _parameters: usize,
+    ) -> Result<(), BvpError> {
         Ok(())
     }
 }
@@ -170,7 +181,12 @@ impl LinearConditions {
     }
 
     /// Adds the row `sum terms + sum d_q p_q = rhs`.
-    pub fn row_with_parameters(mut self, terms: Vec<Term>, parameter_terms: Vec<(usize, f64)>, rhs: f64) -> Self {
+    pub fn row_with_parameters(
+        mut self,
+        terms: Vec<Term>,
+        parameter_terms: Vec<(usize, f64)>,
+        rhs: f64,
+    ) -> Self {
         self.rows.push(LinearRow {
             terms,
             parameter_terms,
@@ -195,28 +211,56 @@ impl Conditions for LinearConditions {
         for row in &self.rows {
             for t in &row.terms {
                 if t.at.region >= regions {
-                    return Err(BvpError::DimensionMismatch { what: "condition term region (below the region count)", expected: regions, got: t.at.region });
+                    return Err(BvpError::DimensionMismatch {
+                        what: "condition term region (below the region count)",
+                        expected: regions,
+                        got: t.at.region,
+                    });
                 }
                 let Some(&m) = orders.get(t.component) else {
-                    return Err(BvpError::DimensionMismatch { what: "condition term component (below the component count)", expected: orders.len(), got: t.component });
+                    return Err(BvpError::DimensionMismatch {
+                        what: "condition term component (below the component count)",
+                        expected: orders.len(),
+                        got: t.component,
+                    });
                 };
                 if t.derivative >= m {
-                    return Err(BvpError::DimensionMismatch { what: "condition term derivative (below the component's order)", expected: m, got: t.derivative });
+                    return Err(BvpError::DimensionMismatch {
+                        what: "condition term derivative (below the component's order)",
+                        expected: m,
+                        got: t.derivative,
+                    });
                 }
                 if !t.coefficient.is_finite() {
-                    return Err(BvpError::InvalidInput { name: "condition coefficient", value: t.coefficient, constraint: "finite" });
+                    return Err(BvpError::InvalidInput {
+                        name: "condition coefficient",
+                        value: t.coefficient,
+                        constraint: "finite",
+                    });
                 }
             }
             for &(q, d) in &row.parameter_terms {
                 if q >= parameters {
-                    return Err(BvpError::DimensionMismatch { what: "condition parameter index (below the parameter count)", expected: parameters, got: q });
+                    return Err(BvpError::DimensionMismatch {
+                        what: "condition parameter index (below the parameter count)",
+                        expected: parameters,
+                        got: q,
+                    });
                 }
                 if !d.is_finite() {
-                    return Err(BvpError::InvalidInput { name: "condition coefficient", value: d, constraint: "finite" });
+                    return Err(BvpError::InvalidInput {
+                        name: "condition coefficient",
+                        value: d,
+                        constraint: "finite",
+                    });
                 }
             }
             if !row.rhs.is_finite() {
-                return Err(BvpError::InvalidInput { name: "condition right-hand side", value: row.rhs, constraint: "finite" });
+                return Err(BvpError::InvalidInput {
+                    name: "condition right-hand side",
+                    value: row.rhs,
+                    constraint: "finite",
+                });
             }
         }
         Ok(())
@@ -237,7 +281,11 @@ impl Conditions for LinearConditions {
 
     fn jacobian(&self, y: &EndValues<'_>, _p: &[f64], dgdy: &mut [f64], dgdp: &mut [f64]) -> bool {
         let ny = y.as_slice().len();
-        let np = if self.rows.is_empty() { 0 } else { dgdp.len() / self.rows.len() };
+        let np = if self.rows.is_empty() {
+            0
+        } else {
+            dgdp.len() / self.rows.len()
+        };
         for (i, row) in self.rows.iter().enumerate() {
             for t in &row.terms {
                 dgdy[i * ny + y.index(t.at, t.component, t.derivative)] += t.coefficient;

@@ -98,6 +98,35 @@ impl SmallLu {
     }
 }
 
+impl SmallLu {
+    /// Solve `A^T x = b` in place for one right-hand side.
+    pub fn solve_transpose_in_place(&self, b: &mut [f64], scratch: &mut Vec<f64>) {
+        let n = self.n;
+        let lu = &self.lu;
+        scratch.clear();
+        scratch.extend_from_slice(&b[..n]);
+        // U^T y = b
+        for r in 0..n {
+            let mut v = scratch[r];
+            for c in 0..r {
+                v -= lu[c * n + r] * scratch[c];
+            }
+            scratch[r] = v / lu[r * n + r];
+        }
+        // L^T v = y
+        for r in (0..n).rev() {
+            let mut v = scratch[r];
+            for c in r + 1..n {
+                v -= lu[c * n + r] * scratch[c];
+            }
+            scratch[r] = v;
+        }
+        for (r, &p) in self.perm.iter().enumerate() {
+            b[p] = scratch[r];
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -120,8 +149,28 @@ mod tests {
     }
 
     #[test]
+    fn solves_the_transposed_system() {
+        let a = [0.0, 2.0, 1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 1.0];
+        let x = [1.0, -2.0, 0.5];
+        let mut b = [0.0; 3];
+        for r in 0..3 {
+            b[r] = (0..3).map(|c| a[c * 3 + r] * x[c]).sum();
+        }
+        let mut lu = SmallLu::default();
+        lu.factor(3, &a).unwrap();
+        let mut s = Vec::new();
+        lu.solve_transpose_in_place(&mut b, &mut s);
+        for i in 0..3 {
+            assert!((b[i] - x[i]).abs() < 1e-14);
+        }
+    }
+
+    #[test]
     fn reports_a_zero_pivot() {
         let a = [1.0, 2.0, 2.0, 4.0];
-        assert_eq!(SmallLu::default().factor(2, &a), Err(ZeroPivot { index: 1 }));
+        assert_eq!(
+            SmallLu::default().factor(2, &a),
+            Err(ZeroPivot { index: 1 })
+        );
     }
 }

@@ -6,14 +6,16 @@
 //! than `(1 - lambda/4) |dx|` in the scaled norm. The test is affine invariant: it does not depend
 //! on how the equations are scaled. A problem declared linear takes exactly one full step.
 
+use crate::banded::BorderedBand;
 use crate::conditions::{Conditions, EndValues};
 use crate::error::BvpError;
-use crate::global::GlobalSystem;
 use crate::jacobian::conditions_jacobian;
 use crate::layout::Layout;
 use crate::local::{linearize, recover_local, refresh_residual, Interval, LocalBlock, Scratch};
 use crate::mesh::Mesh;
+use crate::options::LinearSolver;
 use crate::problem::{OdeSystem, Problem};
+use crate::sparse::SparseSystem;
 
 /// What Newton reports on success.
 #[derive(Debug, Clone, Copy, Default)]
@@ -34,7 +36,10 @@ pub(crate) struct Discrete<'a> {
     pub p: Vec<f64>,
     blocks: Vec<LocalBlock>,
     scratch: Scratch,
-    global: Option<GlobalSystem>,
+    solver: LinearSolver,
+    band: BorderedBand,
+    links: Vec<usize>,
+    sparse: Option<SparseSystem>,
     y: Vec<f64>,
     g: Vec<f64>,
     dgdy: Vec<f64>,
@@ -45,7 +50,7 @@ pub(crate) struct Discrete<'a> {
 
 impl<'a> Discrete<'a> {
     /// Zero unknowns on `mesh`, parameters `p`.
-    pub fn new(lay: &'a Layout, mesh: Mesh, p: Vec<f64>) -> Self {
+    pub fn new(lay: &'a Layout, mesh: Mesh, p: Vec<f64>, solver: LinearSolver) -> Self {
         let mstar = lay.mstar;
         let mut intervals = Vec::with_capacity(mesh.intervals());
         let mut region_state = Vec::with_capacity(mesh.region_count());
@@ -74,7 +79,10 @@ impl<'a> Discrete<'a> {
             p,
             blocks: vec![LocalBlock::default(); nint],
             scratch: Scratch::default(),
-            global: None,
+            solver,
+            band: BorderedBand::default(),
+            links: Vec::new(),
+            sparse: None,
             y: Vec::new(),
             g: Vec::new(),
             dgdy: Vec::new(),
@@ -106,7 +114,11 @@ impl<'a> Discrete<'a> {
         let slot = c / mstar;
         let r = slot / 2;
         let first = self.region_state[r];
-        let base = if slot % 2 == 0 { first } else { first + self.mesh.intervals_in(r) * mstar };
+        let base = if slot % 2 == 0 {
+            first
+        } else {
+            first + self.mesh.intervals_in(r) * mstar
+        };
         base + c % mstar
     }
 
@@ -114,7 +126,11 @@ impl<'a> Discrete<'a> {
         self.gather_ends();
         self.g.clear();
         self.g.resize(cond.count(), 0.0);
-        cond.residual(&EndValues::new(&self.y, &self.lay.offsets, self.lay.mstar), &self.p, &mut self.g);
+        cond.residual(
+            &EndValues::new(&self.y, &self.lay.offsets, self.lay.mstar),
+            &self.p,
+            &mut self.g,
+        );
         if self.g.iter().any(|v| !v.is_finite()) {
             return Err(BvpError::NonFinite {
                 function: "conditions",
@@ -126,25 +142,145 @@ impl<'a> Discrete<'a> {
     }
 
     /// Linearise everything at the current iterate and factor. Returns the residual max-norm.
-    fn linearize_all<S: OdeSystem, C: Conditions>(&mut self, prob: &Problem<S, C>) -> Result<f64, BvpError> {
+    fn linearize_all<S: OdeSystem, C: Conditions>(
+        &mut self,
+        prob: &Problem<S, C>,
+    ) -> Result<f64, BvpError> {
         let lay = self.lay;
-        let (mstar, np, kn) = (lay.mstar, lay.np, lay.local());
+        let (mstar, kn) = (lay.mstar, lay.local());
         let mut res: f64 = 0.0;
         for (q, iv) in self.intervals.iter().enumerate() {
             let zl = &self.z[iv.state..iv.state + mstar];
             let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
             let w = &self.w[q * kn..(q + 1) * kn];
-            let lr = linearize(&prob.system, lay, iv, zl, zr, w, &self.p, &mut self.blocks[q], &mut self.scratch)
-                .map_err(|e| with_intervals(e, self.intervals.len()))?;
+            let lr = linearize(
+                &prob.system,
+                lay,
+                iv,
+                zl,
+                zr,
+                w,
+                &self.p,
+                &mut self.blocks[q],
+                &mut self.scratch,
+            )
+            .map_err(|e| with_intervals(e, self.intervals.len()))?;
             res = res.max(lr.collocation).max(lr.continuity);
         }
         res = res.max(self.conditions_residual(&prob.conditions)?);
-        let (mut dgdy, mut dgdp) = (std::mem::take(&mut self.dgdy), std::mem::take(&mut self.dgdp));
-        conditions_jacobian(&prob.conditions, &self.y, &lay.offsets, mstar, &self.p, &self.g, &mut dgdy, &mut dgdp, self.mesh.points(0)[0])?;
+        let (mut dgdy, mut dgdp) = (
+            std::mem::take(&mut self.dgdy),
+            std::mem::take(&mut self.dgdp),
+        );
+        conditions_jacobian(
+            &prob.conditions,
+            &self.y,
+            &lay.offsets,
+            mstar,
+            &self.p,
+            &self.g,
+            &mut dgdy,
+            &mut dgdp,
+            self.mesh.points(0)[0],
+        )?;
         self.dgdy = dgdy;
         self.dgdp = dgdp;
 
-        // Pattern of the condition rows (nonzeros only), then the fixed continuity part.
+        match self.solver {
+            LinearSolver::Banded => self.assemble_banded(),
+            LinearSolver::SparseLu => self.assemble_sparse(),
+        }
+        .map_err(|err| with_intervals(err, self.intervals.len()))?;
+        Ok(res)
+    }
+
+    /// Fill and factor the bordered band form (the default).
+    fn assemble_banded(&mut self) -> Result<(), BvpError> {
+        let lay = self.lay;
+        let (mstar, np) = (lay.mstar, lay.np);
+        let nc = self.g.len();
+        let ny = self.y.len();
+        let nz = self.z.len();
+        let ycol: Vec<usize> = (0..ny).map(|c| self.y_column(c)).collect();
+        // Place each condition at its rightmost state; entries more than one state to the left
+        // of it become border copies tied to their state by a link row.
+        self.links.clear();
+        let mut cond_rows: Vec<(usize, usize)> = Vec::with_capacity(nc); // (start column, max position)
+        for i in 0..nc {
+            let mut lo = usize::MAX;
+            let mut hi = 0usize;
+            for c in 0..ny {
+                if self.dgdy[i * ny + c] != 0.0 {
+                    let pos = ycol[c] / mstar;
+                    lo = lo.min(pos);
+                    hi = hi.max(pos);
+                }
+            }
+            if lo == usize::MAX {
+                cond_rows.push((0, 0));
+                continue;
+            }
+            let keep_from = hi.saturating_sub(1).max(lo);
+            for c in 0..ny {
+                if self.dgdy[i * ny + c] != 0.0 {
+                    let col = ycol[c];
+                    if col / mstar < keep_from && !self.links.contains(&col) {
+                        self.links.push(col);
+                    }
+                }
+            }
+            cond_rows.push((keep_from * mstar, hi));
+        }
+        let nb = np + self.links.len();
+        let band = &mut self.band;
+        band.reset(nz, nb, 3 * mstar);
+        for (i, &(st, _)) in cond_rows.iter().enumerate() {
+            let row = band.push_row(st);
+            for c in 0..ny {
+                let v = self.dgdy[i * ny + c];
+                if v == 0.0 {
+                    continue;
+                }
+                let col = ycol[c];
+                if col >= st {
+                    band.add_band(row, col, v);
+                } else {
+                    let l = self.links.iter().position(|&x| x == col).unwrap_or(0);
+                    band.add_border(row, np + l, v);
+                }
+            }
+            for q in 0..np {
+                band.add_border(row, q, self.dgdp[i * np + q]);
+            }
+        }
+        for (l, &col) in self.links.iter().enumerate() {
+            let row = band.push_row(col);
+            band.add_band(row, col, 1.0);
+            band.add_border(row, np + l, -1.0);
+        }
+        for (q, b) in self.blocks.iter().enumerate() {
+            let st = self.intervals[q].state;
+            for r in 0..mstar {
+                let row = band.push_row(st);
+                for c in 0..mstar {
+                    band.add_band(row, st + c, -b.gamma[r * mstar + c]);
+                }
+                band.add_band(row, st + mstar + r, 1.0);
+                for c in 0..np {
+                    band.add_border(row, c, b.pi[r * np + c]);
+                }
+            }
+        }
+        band.factor().map_err(|e| BvpError::SingularSystem {
+            kind: crate::error::Singularity::ZeroPivot { index: e.column },
+            intervals: 0,
+        })
+    }
+
+    /// Fill and factor through faer's sparse LU.
+    fn assemble_sparse(&mut self) -> Result<(), BvpError> {
+        let lay = self.lay;
+        let (mstar, np) = (lay.mstar, lay.np);
         let nc = self.g.len();
         let ny = self.y.len();
         let nz = self.z.len();
@@ -161,9 +297,7 @@ impl<'a> Discrete<'a> {
                 }
             }
         }
-        // Conditions that touch the same end value twice (e.g. two rows) are fine; the same
-        // (row, column) twice cannot occur because Y entries map to distinct columns.
-        if self.global.is_none() || pattern != self.cond_pattern {
+        if self.sparse.is_none() || pattern != self.cond_pattern {
             let mut entries = pattern.clone();
             for (q, iv) in self.intervals.iter().enumerate() {
                 let row0 = nc + q * mstar;
@@ -177,13 +311,13 @@ impl<'a> Discrete<'a> {
                     }
                 }
             }
-            self.global = Some(GlobalSystem::new(self.unknowns(), entries));
+            self.sparse = Some(SparseSystem::new(self.unknowns(), entries));
             self.cond_pattern = pattern;
         }
-        let Some(global) = self.global.as_mut() else {
+        let Some(global) = self.sparse.as_mut() else {
             return Err(BvpError::SingularSystem {
                 kind: crate::error::Singularity::ZeroPivot { index: 0 },
-                intervals: self.intervals.len(),
+                intervals: 0,
             });
         };
         let vals = &mut global.values;
@@ -218,14 +352,16 @@ impl<'a> Discrete<'a> {
                 }
             }
         }
-        global.factor().map_err(|err| with_intervals(err, self.intervals.len()))?;
-        Ok(res)
+        global.factor()
     }
 
     /// Right-hand side `[-g; crhs_0; crhs_1; ...]` from the current blocks.
     fn fill_rhs(&mut self) {
         self.rhs.clear();
         self.rhs.extend(self.g.iter().map(|v| -v));
+        if self.solver == LinearSolver::Banded {
+            self.rhs.resize(self.rhs.len() + self.links.len(), 0.0);
+        }
         for b in &self.blocks {
             self.rhs.extend_from_slice(&b.crhs);
         }
@@ -235,23 +371,47 @@ impl<'a> Discrete<'a> {
     fn correction(&mut self) -> Result<(Vec<f64>, Vec<f64>), BvpError> {
         self.fill_rhs();
         let mut d = std::mem::take(&mut self.rhs);
-        let global = self.global.as_ref().ok_or(BvpError::SingularSystem {
-            kind: crate::error::Singularity::ZeroPivot { index: 0 },
-            intervals: self.intervals.len(),
-        })?;
-        global.solve(&mut d).map_err(|e| with_intervals(e, self.intervals.len()))?;
+        match self.solver {
+            LinearSolver::Banded => {
+                self.band.solve(&mut d);
+                if d.iter().any(|v| !v.is_finite()) {
+                    return Err(BvpError::SingularSystem {
+                        kind: crate::error::Singularity::ZeroPivot { index: 0 },
+                        intervals: self.intervals.len(),
+                    });
+                }
+            }
+            LinearSolver::SparseLu => {
+                let global = self.sparse.as_ref().ok_or(BvpError::SingularSystem {
+                    kind: crate::error::Singularity::ZeroPivot { index: 0 },
+                    intervals: self.intervals.len(),
+                })?;
+                global
+                    .solve(&mut d)
+                    .map_err(|e| with_intervals(e, self.intervals.len()))?;
+            }
+        }
         let lay = self.lay;
         let (mstar, kn) = (lay.mstar, lay.local());
         let nz = self.z.len();
         let mut dw = vec![0.0; self.w.len()];
         for (q, iv) in self.intervals.iter().enumerate() {
-            recover_local(lay, &self.blocks[q], &d[iv.state..iv.state + mstar], &d[nz..], &mut dw[q * kn..(q + 1) * kn]);
+            recover_local(
+                lay,
+                &self.blocks[q],
+                &d[iv.state..iv.state + mstar],
+                &d[nz..],
+                &mut dw[q * kn..(q + 1) * kn],
+            );
         }
         Ok((d, dw))
     }
 
     /// Residual-only refresh at the current iterate (after a trial step).
-    fn refresh<S: OdeSystem, C: Conditions>(&mut self, prob: &Problem<S, C>) -> Result<f64, BvpError> {
+    fn refresh<S: OdeSystem, C: Conditions>(
+        &mut self,
+        prob: &Problem<S, C>,
+    ) -> Result<f64, BvpError> {
         let lay = self.lay;
         let (mstar, kn) = (lay.mstar, lay.local());
         let mut res: f64 = 0.0;
@@ -259,7 +419,17 @@ impl<'a> Discrete<'a> {
             let zl = &self.z[iv.state..iv.state + mstar];
             let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
             let w = &self.w[q * kn..(q + 1) * kn];
-            let lr = refresh_residual(&prob.system, lay, iv, zl, zr, w, &self.p, &mut self.blocks[q], &mut self.scratch)?;
+            let lr = refresh_residual(
+                &prob.system,
+                lay,
+                iv,
+                zl,
+                zr,
+                w,
+                &self.p,
+                &mut self.blocks[q],
+                &mut self.scratch,
+            )?;
             res = res.max(lr.collocation).max(lr.continuity);
         }
         Ok(res.max(self.conditions_residual(&prob.conditions)?))
@@ -317,11 +487,17 @@ impl<'a> Discrete<'a> {
             let norm = self.scaled_norm(&d, atol, rtol);
             if linear {
                 self.apply(&d, &dw, 1.0);
-                return Ok(NewtonReport { iterations: 1, residual: last_res });
+                return Ok(NewtonReport {
+                    iterations: 1,
+                    residual: last_res,
+                });
             }
             if norm <= target {
                 self.apply(&d, &dw, 1.0);
-                return Ok(NewtonReport { iterations: it, residual: last_res });
+                return Ok(NewtonReport {
+                    iterations: it,
+                    residual: last_res,
+                });
             }
             let (z0, w0, p0) = (self.z.clone(), self.w.clone(), self.p.clone());
             lambda = (lambda * 4.0).min(1.0);
@@ -336,7 +512,10 @@ impl<'a> Discrete<'a> {
                                 let (dbar, dwbar) = self.correction()?;
                                 self.apply(&dbar, &dwbar, 1.0);
                                 let residual = self.refresh(prob)?;
-                                return Ok(NewtonReport { iterations: it, residual });
+                                return Ok(NewtonReport {
+                                    iterations: it,
+                                    residual,
+                                });
                             }
                             true
                         } else {
@@ -371,8 +550,14 @@ impl<'a> Discrete<'a> {
     }
 
     /// Condition estimate of the last factorization.
-    pub fn condition_estimate(&self) -> f64 {
-        self.global.as_ref().map_or(f64::INFINITY, |g| g.condition_estimate())
+    pub fn condition_estimate(&mut self) -> f64 {
+        match self.solver {
+            LinearSolver::Banded => self.band.condition_estimate(),
+            LinearSolver::SparseLu => self
+                .sparse
+                .as_ref()
+                .map_or(f64::INFINITY, |g| g.condition_estimate()),
+        }
     }
 }
 

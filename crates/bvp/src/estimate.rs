@@ -26,7 +26,13 @@ pub(crate) struct Estimate {
 const SAMPLES: [f64; 3] = [0.25, 0.5, 0.75];
 
 /// Compare `coarse` with `fine` (the halved mesh).
-pub(crate) fn estimate(coarse: &Discrete<'_>, fine: &Discrete<'_>, atol: f64, rtol: f64) -> Estimate {
+pub(crate) fn estimate(
+    coarse: &Discrete<'_>,
+    fine: &Discrete<'_>,
+    atol: f64,
+    rtol: f64,
+    controlled: Option<&[(usize, usize)]>,
+) -> Estimate {
     let lay = coarse.lay;
     let (mstar, kn) = (lay.mstar, lay.local());
     let k = lay.k();
@@ -40,19 +46,32 @@ pub(crate) fn estimate(coarse: &Discrete<'_>, fine: &Discrete<'_>, atol: f64, rt
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
         for &t in &SAMPLES {
-            lay.state_at(t, iv.h, zc, wc, &mut vc);
+            match lay.sample(t) {
+                Some(tab) => lay.state_with(tab, iv.h, zc, wc, &mut vc),
+                None => lay.state_at(t, iv.h, zc, wc, &mut vc),
+            }
             // Fine subintervals 2q and 2q + 1 (halving keeps the order within a region).
-            let (fq, tf) = if t < 0.5 { (2 * q, 2.0 * t) } else { (2 * q + 1, 2.0 * t - 1.0) };
+            let (fq, tf) = if t < 0.5 {
+                (2 * q, 2.0 * t)
+            } else {
+                (2 * q + 1, 2.0 * t - 1.0)
+            };
             let fiv = &fine.intervals[fq];
             let zf = &fine.z[fiv.state..fiv.state + mstar];
             let wf = &fine.w[fq * kn..(fq + 1) * kn];
-            lay.state_at(tf, fiv.h, zf, wf, &mut vf);
+            match lay.sample(tf) {
+                Some(tab) => lay.state_with(tab, fiv.h, zf, wf, &mut vf),
+                None => lay.state_at(tf, fiv.h, zf, wf, &mut vf),
+            }
             for (i, &m) in lay.orders.iter().enumerate() {
                 for j in 0..m {
                     let c = lay.offsets[i] + j;
                     let p = k + m - j;
                     let e = (vf[c] - vc[c]).abs() / (2f64.powi(p as i32) - 1.0);
                     abs[i][j] = abs[i][j].max(e);
+                    if controlled.is_some_and(|pairs| !pairs.contains(&(i, j))) {
+                        continue;
+                    }
                     let r = e / (atol + rtol * vf[c].abs());
                     if r > ratio[q] {
                         ratio[q] = r;
@@ -90,7 +109,11 @@ pub(crate) fn next_mesh(mesh: &Mesh, est: &Estimate) -> Mesh {
             let factor = (est.ratio[q] / SAFETY).powf(1.0 / est.order[q] as f64);
             rho.push(factor.clamp(0.25, 16.0) / h);
         }
-        let mass: f64 = rho.iter().zip(pts.windows(2)).map(|(r, w)| r * (w[1] - w[0])).sum();
+        let mass: f64 = rho
+            .iter()
+            .zip(pts.windows(2))
+            .map(|(r, w)| r * (w[1] - w[0]))
+            .sum();
         let count = (mass.ceil() as usize).max(1);
         regions.push(equidistribute(pts, &rho, count));
         q0 += nr;

@@ -62,7 +62,11 @@ pub(crate) fn rhs_jacobian<S: OdeSystem>(
     if dfdz.iter().chain(dfdp.iter()).all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(BvpError::NonFinite { function: "rhs Jacobian", x, region })
+        Err(BvpError::NonFinite {
+            function: "rhs Jacobian",
+            x,
+            region,
+        })
     }
 }
 
@@ -112,6 +116,10 @@ pub(crate) fn conditions_jacobian<C: Conditions>(
     if dgdy.iter().chain(dgdp.iter()).all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(BvpError::NonFinite { function: "conditions Jacobian", x: x_report, region: 0 })
+        Err(BvpError::NonFinite {
+            function: "conditions Jacobian",
+            x: x_report,
+            region: 0,
+        })
     }
 }

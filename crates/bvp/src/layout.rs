@@ -22,7 +22,22 @@ pub(crate) struct Layout {
     pub j1: Vec<Vec<f64>>,
     /// `tt[r][p] = t_r^p / p!` for `p < max m`.
     pub tt: Vec<Vec<f64>>,
+    /// Tables at `t = 0, 1/4, 1/2, 3/4, 1`, the points error estimation and mesh transfer use.
+    pub samples: Vec<PointTable>,
 }
+
+/// The basis tabulated at one point `t` of the unit interval.
+#[derive(Debug, Clone)]
+pub(crate) struct PointTable {
+    pub t: f64,
+    /// `taylor[p] = t^p / p!`, `p < max m`.
+    taylor: Vec<f64>,
+    /// `j[q * k + s] = J_q(t, s)`, `q <= max m`.
+    j: Vec<f64>,
+}
+
+/// Sample points with tables.
+pub(crate) const SAMPLE_POINTS: [f64; 5] = [0.0, 0.25, 0.5, 0.75, 1.0];
 
 impl Layout {
     pub fn new(orders: &[usize], np: usize, k: usize) -> Self {
@@ -46,8 +61,24 @@ impl Layout {
                 v
             })
             .collect();
-        let j1 = (0..=mmax).map(|q| (0..k).map(|s| basis.integral(q, 1.0, s)).collect()).collect();
-        let tt = t.iter().map(|&tr| (0..mmax).map(|p| taylor(tr, p)).collect()).collect();
+        let j1 = (0..=mmax)
+            .map(|q| (0..k).map(|s| basis.integral(q, 1.0, s)).collect())
+            .collect();
+        let tt = t
+            .iter()
+            .map(|&tr| (0..mmax).map(|p| taylor(tr, p)).collect())
+            .collect();
+        let samples = SAMPLE_POINTS
+            .iter()
+            .map(|&ts| PointTable {
+                t: ts,
+                taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
+                j: (0..=mmax)
+                    .flat_map(|q| (0..k).map(move |s| (q, s)))
+                    .map(|(q, s)| basis.integral(q, ts, s))
+                    .collect(),
+            })
+            .collect();
         Self {
             orders: orders.to_vec(),
             offsets,
@@ -58,6 +89,35 @@ impl Layout {
             jt,
             j1,
             tt,
+            samples,
+        }
+    }
+
+    /// The table for sample point `t`, if `t` is one of [`SAMPLE_POINTS`].
+    pub fn sample(&self, t: f64) -> Option<&PointTable> {
+        self.samples.iter().find(|s| s.t == t)
+    }
+
+    /// [`state_at`](Self::state_at) from a table.
+    pub fn state_with(&self, tab: &PointTable, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
+        let k = self.k();
+        for (i, &m) in self.orders.iter().enumerate() {
+            let off = self.offsets[i];
+            for j in 0..m {
+                let mut v = 0.0;
+                let mut hp = 1.0;
+                for p in 0..(m - j) {
+                    v += z[off + j + p] * hp * tab.taylor[p];
+                    hp *= h;
+                }
+                let q = m - j;
+                let jq = &tab.j[q * k..(q + 1) * k];
+                let mut acc = 0.0;
+                for s in 0..k {
+                    acc += w[s * self.n + i] * jq[s];
+                }
+                out[off + j] = v + hp * acc;
+            }
         }
     }
 
@@ -107,11 +167,15 @@ impl Layout {
                 hp *= h * t / (p + 1) as f64;
             }
             let q = m - d;
-            let acc: f64 = (0..k).map(|s| w[s * self.n + i] * self.basis.integral(q, t, s)).sum();
+            let acc: f64 = (0..k)
+                .map(|s| w[s * self.n + i] * self.basis.integral(q, t, s))
+                .sum();
             v + h.powi(q as i32) * acc
         } else {
             let e = d - m;
-            let acc: f64 = (0..k).map(|s| w[s * self.n + i] * self.basis.lagrange_derivative(e, t, s)).sum();
+            let acc: f64 = (0..k)
+                .map(|s| w[s * self.n + i] * self.basis.lagrange_derivative(e, t, s))
+                .sum();
             acc / h.powi(e as i32)
         }
     }

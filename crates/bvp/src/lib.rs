@@ -68,6 +68,7 @@
 
 #![warn(missing_docs)]
 
+mod banded;
 mod basis;
 mod conditions;
 mod dense_lu;
@@ -75,7 +76,6 @@ mod diagnostics;
 mod discrete;
 mod error;
 mod estimate;
-mod global;
 mod jacobian;
 mod layout;
 mod local;
@@ -84,6 +84,7 @@ mod options;
 mod problem;
 mod solution;
 mod solver;
+mod sparse;
 
 pub use basis::Basis;
 pub use conditions::{Conditions, EndValues, Endpoint, FnConditions, LinearConditions, Side, Term};
@@ -91,7 +92,7 @@ pub use dense_lu::{SmallLu, ZeroPivot};
 pub use diagnostics::Diagnostics;
 pub use error::{BvpError, Singularity};
 pub use mesh::Mesh;
-pub use options::SolverOptions;
+pub use options::{LinearSolver, SolverOptions};
 pub use problem::{Domain, FnSystem, OdeSystem, Problem};
 pub use solution::Solution;
 pub use solver::{solve, solve_from, Start, StateGuess};

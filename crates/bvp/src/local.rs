@@ -97,16 +97,32 @@ fn state_at_point(lay: &Layout, r: usize, hp: &[f64], zl: &[f64], w: &[f64], out
     }
 }
 
-fn check_finite(values: &[f64], x: f64, region: usize, function: &'static str) -> Result<(), BvpError> {
+fn check_finite(
+    values: &[f64],
+    x: f64,
+    region: usize,
+    function: &'static str,
+) -> Result<(), BvpError> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(BvpError::NonFinite { function, x, region })
+        Err(BvpError::NonFinite {
+            function,
+            x,
+            region,
+        })
     }
 }
 
 /// Continuity residual `E = z_{l+1} - T z_l - B w` into `e`.
-fn continuity_residual(lay: &Layout, hp: &[f64], zl: &[f64], zr: &[f64], w: &[f64], e: &mut Vec<f64>) {
+fn continuity_residual(
+    lay: &Layout,
+    hp: &[f64],
+    zl: &[f64],
+    zr: &[f64],
+    w: &[f64],
+    e: &mut Vec<f64>,
+) {
     let k = lay.k();
     e.clear();
     e.resize(lay.mstar, 0.0);
@@ -178,7 +194,17 @@ fn collocation_residual<S: OdeSystem>(
         if !with_jacobian {
             continue;
         }
-        rhs_jacobian(sys, xr, iv.region, &sc.zr, p, &sc.f, &mut sc.dfdz, &mut sc.dfdp, &mut sc.fd)?;
+        rhs_jacobian(
+            sys,
+            xr,
+            iv.region,
+            &sc.zr,
+            p,
+            &sc.f,
+            &mut sc.dfdz,
+            &mut sc.dfdp,
+            &mut sc.fd,
+        )?;
         for i in 0..n {
             let row = r * n + i;
             let dfi = &sc.dfdz[i * mstar..(i + 1) * mstar];
@@ -243,7 +269,20 @@ pub(crate) fn linearize<S: OdeSystem>(
     block.xyphi.clear();
     block.xyphi.resize(kn * stride, 0.0);
     let mut xyphi = std::mem::take(&mut block.xyphi);
-    let fmax = collocation_residual(sys, lay, iv, zl, w, p, sc, stride, stride - 1, true, &mut xyphi, &mut wmat);
+    let fmax = collocation_residual(
+        sys,
+        lay,
+        iv,
+        zl,
+        w,
+        p,
+        sc,
+        stride,
+        stride - 1,
+        true,
+        &mut xyphi,
+        &mut wmat,
+    );
     let fmax = match fmax {
         Ok(v) => v,
         Err(e) => {
@@ -276,7 +315,8 @@ pub(crate) fn linearize<S: OdeSystem>(
         for j in 0..m {
             let row = off + j;
             for p_ in 0..(m - j) {
-                block.gamma[row * mstar + off + j + p_] += sc.hp[p_] * crate::basis::taylor(1.0, p_);
+                block.gamma[row * mstar + off + j + p_] +=
+                    sc.hp[p_] * crate::basis::taylor(1.0, p_);
             }
             let q = m - j;
             for s in 0..k {
@@ -328,7 +368,9 @@ pub(crate) fn refresh_residual<S: OdeSystem>(
     rhs.clear();
     rhs.resize(kn, 0.0);
     let mut dummy = Vec::new();
-    let fmax = collocation_residual(sys, lay, iv, zl, w, p, sc, 1, 0, false, &mut rhs, &mut dummy);
+    let fmax = collocation_residual(
+        sys, lay, iv, zl, w, p, sc, 1, 0, false, &mut rhs, &mut dummy,
+    );
     let fmax = match fmax {
         Ok(v) => v,
         Err(e) => {
@@ -356,7 +398,13 @@ pub(crate) fn refresh_residual<S: OdeSystem>(
 }
 
 /// Recover `dw = -phi - X dz_l - Y dp` after the global solve.
-pub(crate) fn recover_local(lay: &Layout, block: &LocalBlock, dzl: &[f64], dp: &[f64], dw: &mut [f64]) {
+pub(crate) fn recover_local(
+    lay: &Layout,
+    block: &LocalBlock,
+    dzl: &[f64],
+    dp: &[f64],
+    dw: &mut [f64],
+) {
     let (mstar, np) = (lay.mstar, lay.np);
     let stride = mstar + np + 1;
     for (row, d) in dw.iter_mut().enumerate() {

@@ -14,7 +14,9 @@ impl Mesh {
         let regions = (0..domain.regions())
             .map(|r| {
                 let (a, b) = domain.region_bounds(r);
-                (0..=per_region).map(|i| a + (b - a) * i as f64 / per_region as f64).collect()
+                (0..=per_region)
+                    .map(|i| a + (b - a) * i as f64 / per_region as f64)
+                    .collect()
             })
             .collect();
         Self { regions }
@@ -80,7 +82,11 @@ impl Mesh {
 /// subinterval, positive), placing `count` subintervals so that each holds an equal share of
 /// the integral of `rho`.
 pub(crate) fn equidistribute(points: &[f64], rho: &[f64], count: usize) -> Vec<f64> {
-    let total: f64 = rho.iter().zip(points.windows(2)).map(|(r, w)| r * (w[1] - w[0])).sum();
+    let total: f64 = rho
+        .iter()
+        .zip(points.windows(2))
+        .map(|(r, w)| r * (w[1] - w[0]))
+        .sum();
     let mut out = Vec::with_capacity(count + 1);
     out.push(points[0]);
     let share = total / count as f64;

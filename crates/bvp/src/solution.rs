@@ -28,7 +28,11 @@ impl Solution {
         Self {
             lay: d.lay.clone(),
             mesh: d.mesh.clone(),
-            intervals: d.intervals.iter().map(|iv| (iv.region, iv.x, iv.h, iv.state)).collect(),
+            intervals: d
+                .intervals
+                .iter()
+                .map(|iv| (iv.region, iv.x, iv.h, iv.state))
+                .collect(),
             z: d.z.clone(),
             w: d.w.clone(),
             p: d.p.clone(),
@@ -65,7 +69,10 @@ impl Solution {
         if !(x >= a && x <= b) {
             return Err(BvpError::OutsideDomain { x, a, b });
         }
-        Ok((0..nr).rev().find(|&r| x >= self.mesh.points(r)[0]).unwrap_or(0))
+        Ok((0..nr)
+            .rev()
+            .find(|&r| x >= self.mesh.points(r)[0])
+            .unwrap_or(0))
     }
 
     fn locate(&self, region: usize, x: f64) -> Result<(usize, f64), BvpError> {
@@ -93,7 +100,13 @@ impl Solution {
 
     /// `u_component^(derivative)(x)` taking `x` in `region` (one-sided at the region's ends).
     /// Derivatives up to `m_i` are available.
-    pub fn value_in_region(&self, region: usize, x: f64, component: usize, derivative: usize) -> Result<f64, BvpError> {
+    pub fn value_in_region(
+        &self,
+        region: usize,
+        x: f64,
+        component: usize,
+        derivative: usize,
+    ) -> Result<f64, BvpError> {
         let Some(&m) = self.lay.orders.get(component) else {
             return Err(BvpError::DimensionMismatch {
                 what: "component index",
@@ -137,8 +150,15 @@ impl Solution {
     }
 
     /// [`value`](Self::value) at many points.
-    pub fn values(&self, xs: &[f64], component: usize, derivative: usize) -> Result<Vec<f64>, BvpError> {
-        xs.iter().map(|&x| self.value(x, component, derivative)).collect()
+    pub fn values(
+        &self,
+        xs: &[f64],
+        component: usize,
+        derivative: usize,
+    ) -> Result<Vec<f64>, BvpError> {
+        xs.iter()
+            .map(|&x| self.value(x, component, derivative))
+            .collect()
     }
 
     /// The whole state `(u_0, ..., u_0^(m_0-1), u_1, ...)` at `x` in `region` into `out`.
@@ -153,7 +173,13 @@ impl Solution {
         let (q, t) = self.locate(region, x)?;
         let (_, _, h, state) = self.intervals[q];
         let kn = self.lay.local();
-        self.lay.state_at(t, h, &self.z[state..state + self.lay.mstar], &self.w[q * kn..(q + 1) * kn], out);
+        self.lay.state_at(
+            t,
+            h,
+            &self.z[state..state + self.lay.mstar],
+            &self.w[q * kn..(q + 1) * kn],
+            out,
+        );
         Ok(())
     }
 
@@ -162,11 +188,19 @@ impl Solution {
     /// same order as the solution).
     pub fn integral_in_region(&self, region: usize, component: usize) -> Result<f64, BvpError> {
         if component >= self.lay.n {
-            return Err(BvpError::DimensionMismatch { what: "component index", expected: self.lay.n, got: component });
+            return Err(BvpError::DimensionMismatch {
+                what: "component index",
+                expected: self.lay.n,
+                got: component,
+            });
         }
         let pts = self.mesh.points(region.min(self.mesh.region_count() - 1));
         if region >= self.mesh.region_count() {
-            return Err(BvpError::DimensionMismatch { what: "region index", expected: self.mesh.region_count(), got: region });
+            return Err(BvpError::DimensionMismatch {
+                what: "region index",
+                expected: self.mesh.region_count(),
+                got: region,
+            });
         }
         // Gauss rule with enough points to integrate the piecewise polynomial exactly.
         let m = self.lay.orders[component];
@@ -182,7 +216,13 @@ impl Solution {
     }
 
     /// Internal: the pieces needed to warm-start another solve.
-    pub(crate) fn warm(&self, region: usize, x: f64, state: &mut [f64], top: &mut [f64]) -> Result<(), BvpError> {
+    pub(crate) fn warm(
+        &self,
+        region: usize,
+        x: f64,
+        state: &mut [f64],
+        top: &mut [f64],
+    ) -> Result<(), BvpError> {
         self.state_in_region(region, x, state)?;
         for (i, &m) in self.lay.orders.iter().enumerate() {
             top[i] = self.value_in_region(region, x, i, m)?;

@@ -55,7 +55,10 @@ impl<'a> Start<'a> {
 }
 
 /// Solve from the default start. See [`solve_from`].
-pub fn solve<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options: &SolverOptions) -> Result<Solution, BvpError> {
+pub fn solve<S: OdeSystem, C: Conditions>(
+    problem: &Problem<S, C>,
+    options: &SolverOptions,
+) -> Result<Solution, BvpError> {
     solve_from(problem, options, &Start::default())
 }
 
@@ -64,7 +67,11 @@ pub fn solve<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options: &Sol
 /// Each pass solves the collocation equations on a mesh and on its halving, estimates the error
 /// of the finer solution from the difference, and either returns it or selects a new mesh. The
 /// returned solution is the finer one.
-pub fn solve_from<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options: &SolverOptions, start: &Start<'_>) -> Result<Solution, BvpError> {
+pub fn solve_from<S: OdeSystem, C: Conditions>(
+    problem: &Problem<S, C>,
+    options: &SolverOptions,
+    start: &Start<'_>,
+) -> Result<Solution, BvpError> {
     let clock = Instant::now();
     options.validate()?;
     let sys = &problem.system;
@@ -90,7 +97,11 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options:
         (None, None) => vec![0.0; np],
     };
     if params.len() != np {
-        return Err(BvpError::DimensionMismatch { what: "starting parameters", expected: np, got: params.len() });
+        return Err(BvpError::DimensionMismatch {
+            what: "starting parameters",
+            expected: np,
+            got: params.len(),
+        });
     }
     if let Some(prev) = start.previous {
         if prev.orders() != sys.orders() {
@@ -102,29 +113,53 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options:
         }
     }
 
+    if let Some(pairs) = &options.controlled {
+        for &(i, j) in pairs {
+            let order = sys.orders().get(i).copied();
+            if order.is_none_or(|m| j >= m) {
+                return Err(BvpError::DimensionMismatch {
+                    what: "controlled (component, derivative) pair: derivative below the component's order",
+                    expected: order.unwrap_or(0),
+                    got: j,
+                });
+            }
+        }
+    }
     let linear = sys.is_linear();
     let mut newton_total = 0;
     let mut best = (f64::INFINITY, 0usize);
     let mut source: Option<Solution> = None;
     for pass in 1..=options.max_mesh_iterations {
         if 2 * mesh.intervals() > options.max_intervals {
-            return Err(BvpError::MeshLimit { max_intervals: options.max_intervals, intervals: best.1, best_error: best.0 });
+            return Err(BvpError::MeshLimit {
+                max_intervals: options.max_intervals,
+                intervals: best.1,
+                best_error: best.0,
+            });
         }
-        let mut coarse = Discrete::new(&lay, mesh.clone(), params.clone());
+        let mut coarse = Discrete::new(&lay, mesh.clone(), params.clone(), options.linear_solver);
         if !linear {
             let from = source.as_ref().or(start.previous);
             initialize(&mut coarse, sys, from, start.guess)?;
         }
-        newton_total += coarse.newton(problem, options.atol, options.rtol, options.max_newton)?.iterations;
+        newton_total += coarse
+            .newton(problem, options.atol, options.rtol, options.max_newton)?
+            .iterations;
 
-        let mut fine = Discrete::new(&lay, mesh.halved(), coarse.p.clone());
+        let mut fine = Discrete::new(&lay, mesh.halved(), coarse.p.clone(), options.linear_solver);
         if !linear {
             interpolate_from(&mut fine, &coarse);
         }
         let report = fine.newton(problem, options.atol, options.rtol, options.max_newton)?;
         newton_total += report.iterations;
 
-        let est = estimate(&coarse, &fine, options.atol, options.rtol);
+        let est = estimate(
+            &coarse,
+            &fine,
+            options.atol,
+            options.rtol,
+            options.controlled.as_deref(),
+        );
         if est.max_ratio < best.0 {
             best = (est.max_ratio, fine.mesh.intervals());
         }
@@ -132,14 +167,18 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options:
             let cond = fine.condition_estimate();
             if !(cond <= options.ill_conditioned) {
                 return Err(BvpError::SingularSystem {
-                    kind: Singularity::IllConditioned { condition_estimate: cond },
+                    kind: Singularity::IllConditioned {
+                        condition_estimate: cond,
+                    },
                     intervals: fine.mesh.intervals(),
                 });
             }
             let diagnostics = Diagnostics {
                 k: options.k,
                 intervals: fine.mesh.intervals(),
-                intervals_per_region: (0..fine.mesh.region_count()).map(|r| fine.mesh.intervals_in(r)).collect(),
+                intervals_per_region: (0..fine.mesh.region_count())
+                    .map(|r| fine.mesh.intervals_in(r))
+                    .collect(),
                 scaled_error_estimate: est.max_ratio,
                 error_estimate: est.abs.clone(),
                 residual: report.residual,
@@ -155,11 +194,18 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(problem: &Problem<S, C>, options:
         let next = next_mesh(&mesh, &est);
         params = fine.p.clone();
         if !linear {
-            source = Some(Solution::from_discrete(&fine, placeholder_diagnostics(options)));
+            source = Some(Solution::from_discrete(
+                &fine,
+                placeholder_diagnostics(options),
+            ));
         }
         mesh = next;
     }
-    Err(BvpError::MeshLimit { max_intervals: options.max_intervals, intervals: best.1, best_error: best.0 })
+    Err(BvpError::MeshLimit {
+        max_intervals: options.max_intervals,
+        intervals: best.1,
+        best_error: best.0,
+    })
 }
 
 fn placeholder_diagnostics(options: &SolverOptions) -> Diagnostics {
@@ -180,7 +226,12 @@ fn placeholder_diagnostics(options: &SolverOptions) -> Diagnostics {
 }
 
 /// First iterate on `d` from a previous solution, or a guess, or zero.
-fn initialize<S: OdeSystem>(d: &mut Discrete<'_>, sys: &S, from: Option<&Solution>, guess: Option<StateGuess<'_>>) -> Result<(), BvpError> {
+fn initialize<S: OdeSystem>(
+    d: &mut Discrete<'_>,
+    sys: &S,
+    from: Option<&Solution>,
+    guess: Option<StateGuess<'_>>,
+) -> Result<(), BvpError> {
     let lay = d.lay;
     let (mstar, n, kn, k) = (lay.mstar, lay.n, lay.local(), lay.k());
     let mut state = vec![0.0; mstar];
@@ -214,7 +265,11 @@ fn initialize<S: OdeSystem>(d: &mut Discrete<'_>, sys: &S, from: Option<&Solutio
                 g(x, iv.region, &mut state);
                 sys.rhs(x, iv.region, &state, &d.p, &mut f);
                 if f.iter().any(|v| !v.is_finite()) {
-                    return Err(BvpError::NonFinite { function: "rhs", x, region: iv.region });
+                    return Err(BvpError::NonFinite {
+                        function: "rhs",
+                        x,
+                        region: iv.region,
+                    });
                 }
                 d.w[q * kn + s * n..q * kn + (s + 1) * n].copy_from_slice(&f);
             }
@@ -235,7 +290,10 @@ fn interpolate_from(fine: &mut Discrete<'_>, coarse: &Discrete<'_>) {
         for half in 0..2 {
             let fq = 2 * q + half;
             let fiv = fine.intervals[fq];
-            lay.state_at(0.5 * half as f64, iv.h, zc, wc, &mut state);
+            match lay.sample(0.5 * half as f64) {
+                Some(tab) => lay.state_with(tab, iv.h, zc, wc, &mut state),
+                None => lay.state_at(0.5 * half as f64, iv.h, zc, wc, &mut state),
+            }
             fine.z[fiv.state..fiv.state + mstar].copy_from_slice(&state);
             for (s, &t) in points.iter().enumerate() {
                 let tc = 0.5 * (half as f64 + t);

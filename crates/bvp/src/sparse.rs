@@ -1,4 +1,5 @@
-//! The condensed global system and its sparse LU (COLNEW's block linear algebra part).
+//! The condensed global system through faer's general sparse LU (the alternative to
+//! [`crate::banded`]; chosen with [`crate::LinearSolver::SparseLu`]).
 //!
 //! Unknowns: every mesh state (interfaces carry two, one per side) and the parameters. Rows: the
 //! conditions, then `m*` continuity rows per subinterval `[-Gamma | I | Pi]`. The pattern is fixed
@@ -13,7 +14,7 @@ use faer::{Conj, MatMut};
 use crate::error::{BvpError, Singularity};
 
 /// Sparse pattern in generation order plus its CSC form.
-pub(crate) struct GlobalSystem {
+pub(crate) struct SparseSystem {
     pub nrows: usize,
     symbolic: SymbolicSparseColMat<usize>,
     /// generation index -> CSC slot
@@ -24,7 +25,7 @@ pub(crate) struct GlobalSystem {
     lu: Option<Lu<usize, f64>>,
 }
 
-impl GlobalSystem {
+impl SparseSystem {
     /// Builds the CSC structure for `entries` (no duplicates) of an `n x n` system.
     pub fn new(n: usize, entries: Vec<(usize, usize)>) -> Self {
         let mut order: Vec<usize> = (0..entries.len()).collect();
@@ -72,7 +73,9 @@ impl GlobalSystem {
                 self.lu = Some(lu);
                 Ok(())
             }
-            Err(faer::sparse::linalg::LuError::SymbolicSingular { index }) => Err(self.singular(index)),
+            Err(faer::sparse::linalg::LuError::SymbolicSingular { index }) => {
+                Err(self.singular(index))
+            }
             Err(_) => Err(self.singular(0)),
         }
     }
@@ -87,7 +90,10 @@ impl GlobalSystem {
     /// Solve in place with the last factorization; a non-finite result means a zero pivot.
     pub fn solve(&self, rhs: &mut [f64]) -> Result<(), BvpError> {
         let lu = self.lu.as_ref().ok_or_else(|| self.singular(0))?;
-        lu.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(rhs, self.nrows, 1));
+        lu.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, self.nrows, 1),
+        );
         if rhs.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
@@ -97,7 +103,10 @@ impl GlobalSystem {
 
     fn solve_transpose(&self, rhs: &mut [f64]) {
         if let Some(lu) = self.lu.as_ref() {
-            lu.solve_transpose_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(rhs, self.nrows, 1));
+            lu.solve_transpose_in_place_with_conj(
+                Conj::No,
+                MatMut::from_column_major_slice_mut(rhs, self.nrows, 1),
+            );
         }
     }
 
@@ -108,7 +117,10 @@ impl GlobalSystem {
         let col_ptr = self.symbolic.col_ptr();
         let mut norm_a: f64 = 0.0;
         for c in 0..n {
-            let s: f64 = self.csc_values[col_ptr[c]..col_ptr[c + 1]].iter().map(|v| v.abs()).sum();
+            let s: f64 = self.csc_values[col_ptr[c]..col_ptr[c + 1]]
+                .iter()
+                .map(|v| v.abs())
+                .sum();
             norm_a = norm_a.max(s);
         }
         let mut x = vec![1.0 / n as f64; n];
@@ -120,9 +132,18 @@ impl GlobalSystem {
                 return f64::INFINITY;
             }
             est = y.iter().map(|v| v.abs()).sum::<f64>();
-            let mut z: Vec<f64> = y.iter().map(|v| if *v >= 0.0 { 1.0 } else { -1.0 }).collect();
+            let mut z: Vec<f64> = y
+                .iter()
+                .map(|v| if *v >= 0.0 { 1.0 } else { -1.0 })
+                .collect();
             self.solve_transpose(&mut z);
-            let (j, zmax) = z.iter().enumerate().fold((0, 0.0f64), |(bj, bv), (i, v)| if v.abs() > bv { (i, v.abs()) } else { (bj, bv) });
+            let (j, zmax) = z.iter().enumerate().fold((0, 0.0f64), |(bj, bv), (i, v)| {
+                if v.abs() > bv {
+                    (i, v.abs())
+                } else {
+                    (bj, bv)
+                }
+            });
             let ztx: f64 = z.iter().zip(&x).map(|(a, b)| a * b).sum();
             if zmax <= ztx || j == last_j {
                 break;

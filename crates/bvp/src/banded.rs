@@ -1,0 +1,395 @@
+//! Bordered band LU with partial pivoting for the condensed collocation system (COLNEW's block
+//! linear algebra part, in the spirit of de Boor and Weiss's SOLVEBLOK).
+//!
+//! Band columns are the mesh states in order along the domain; every row touches a window of
+//! them (a continuity row spans two neighbouring states). Border columns are dense: the unknown
+//! parameters, and copies of end values that a non-separated condition needs far from where it
+//! is placed (periodic conditions, for instance). A copy `y = s` is tied to its state by one extra
+//! row, the device of Ascher and Russell (1981) that turns non-separated conditions into
+//! separated ones; here it costs `nb` dense columns instead of `nb` extra states per mesh point.
+//!
+//! Elimination runs over the band columns in order, choosing each pivot by partial pivoting among
+//! the rows that have reached that column; the remaining `nb` rows then form a dense Schur
+//! complement in the border columns. `benches/linear_solvers.rs` compares this with faer's
+//! general sparse LU on the same systems: on these narrow-banded systems it is several times
+//! faster, which is why it is the default.
+
+use crate::dense_lu::SmallLu;
+
+/// The rows of the system and, after [`factor`](Self::factor), its LU factors.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct BorderedBand {
+    n_band: usize,
+    nb: usize,
+    w: usize,
+    nrows: usize,
+    start: Vec<usize>,
+    end: Vec<usize>,
+    band: Vec<f64>,
+    border: Vec<f64>,
+    order: Vec<usize>,
+    active: Vec<usize>,
+    pivot_row: Vec<usize>,
+    elim_ptr: Vec<usize>,
+    elim: Vec<(usize, f64)>,
+    schur_rows: Vec<usize>,
+    schur: SmallLu,
+    schur_mat: Vec<f64>,
+    scratch: Vec<f64>,
+    norm1: f64,
+}
+
+/// Elimination found no usable pivot at this column.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BandSingular {
+    pub column: usize,
+}
+
+impl BorderedBand {
+    /// Clears the system to `nrows` rows over `n_band + nb` columns, each row's band part a
+    /// window of `w` columns.
+    pub fn reset(&mut self, n_band: usize, nb: usize, w: usize) {
+        self.n_band = n_band;
+        self.nb = nb;
+        self.w = w;
+        self.nrows = 0;
+        self.start.clear();
+        self.end.clear();
+        self.band.clear();
+        self.border.clear();
+    }
+
+    /// Appends a zero row whose band part starts at column `start`; returns its index.
+    pub fn push_row(&mut self, start: usize) -> usize {
+        self.start.push(start);
+        self.end.push(start);
+        self.band.resize(self.band.len() + self.w, 0.0);
+        self.border.resize(self.border.len() + self.nb, 0.0);
+        self.nrows += 1;
+        self.nrows - 1
+    }
+
+    /// Adds `v` at band column `col` of row `r` (within the row's window).
+    pub fn add_band(&mut self, r: usize, col: usize, v: f64) {
+        let off = col - self.start[r];
+        debug_assert!(off < self.w);
+        self.band[r * self.w + off] += v;
+        self.end[r] = self.end[r].max(col + 1);
+    }
+
+    /// Adds `v` at border column `b` of row `r`.
+    pub fn add_border(&mut self, r: usize, b: usize, v: f64) {
+        self.border[r * self.nb + b] += v;
+    }
+
+    pub fn unknowns(&self) -> usize {
+        self.n_band + self.nb
+    }
+
+    /// `||A||_1` of the rows as assembled.
+    fn column_norm1(&self) -> f64 {
+        let mut col = vec![0.0f64; self.unknowns()];
+        for r in 0..self.nrows {
+            let s = self.start[r];
+            for c in s..self.end[r] {
+                col[c] += self.band[r * self.w + c - s].abs();
+            }
+            for b in 0..self.nb {
+                col[self.n_band + b] += self.border[r * self.nb + b].abs();
+            }
+        }
+        col.into_iter().fold(0.0, f64::max)
+    }
+
+    fn value(&self, r: usize, col: usize) -> f64 {
+        if col < self.start[r] || col >= self.end[r] {
+            0.0
+        } else {
+            self.band[r * self.w + col - self.start[r]]
+        }
+    }
+
+    /// Moves row `r`'s window to start at `new_start` (entries before it are zero).
+    fn rebase(&mut self, r: usize, new_start: usize) {
+        let shift = new_start - self.start[r];
+        let row = &mut self.band[r * self.w..(r + 1) * self.w];
+        row.copy_within(shift.min(self.w).., 0);
+        for v in row[self.w - shift.min(self.w)..].iter_mut() {
+            *v = 0.0;
+        }
+        self.start[r] = new_start;
+        self.end[r] = self.end[r].max(new_start);
+    }
+
+    /// LU factorization with partial pivoting.
+    pub fn factor(&mut self) -> Result<(), BandSingular> {
+        if self.nrows != self.unknowns() {
+            return Err(BandSingular { column: 0 });
+        }
+        let (w, nb) = (self.w, self.nb);
+        self.norm1 = self.column_norm1();
+        self.order.clear();
+        self.order.extend(0..self.nrows);
+        let start = std::mem::take(&mut self.start);
+        self.order.sort_by_key(|&r| start[r]);
+        self.start = start;
+        self.active.clear();
+        self.pivot_row.clear();
+        self.elim_ptr.clear();
+        self.elim.clear();
+        self.elim_ptr.push(0);
+        let mut next = 0;
+        for j in 0..self.n_band {
+            while next < self.nrows && self.start[self.order[next]] <= j {
+                self.active.push(self.order[next]);
+                next += 1;
+            }
+            let mut best = 0.0;
+            let mut at = usize::MAX;
+            for (a, &r) in self.active.iter().enumerate() {
+                let v = self.value(r, j).abs();
+                if v > best {
+                    best = v;
+                    at = a;
+                }
+            }
+            if at == usize::MAX || !best.is_finite() {
+                return Err(BandSingular { column: j });
+            }
+            let p = self.active.swap_remove(at);
+            self.pivot_row.push(p);
+            let pv = self.value(p, j);
+            let (ps, pe) = (self.start[p], self.end[p]);
+            for a in 0..self.active.len() {
+                let r = self.active[a];
+                let v = self.value(r, j);
+                if v == 0.0 {
+                    continue;
+                }
+                let l = v / pv;
+                self.elim.push((r, l));
+                if pe > self.start[r] + w {
+                    self.rebase(r, j + 1);
+                }
+                let rs = self.start[r];
+                // row r -= l * row p over columns j..pe
+                for c in j.max(rs)..pe {
+                    let pvc = self.band[p * w + c - ps];
+                    self.band[r * w + c - rs] -= l * pvc;
+                }
+                if j >= rs {
+                    self.band[r * w + j - rs] = 0.0;
+                }
+                self.end[r] = self.end[r].max(pe);
+                for b in 0..nb {
+                    let pb = self.border[p * nb + b];
+                    self.border[r * nb + b] -= l * pb;
+                }
+            }
+            self.elim_ptr.push(self.elim.len());
+        }
+        // Remaining rows: the Schur complement on the border columns.
+        self.schur_rows.clear();
+        self.schur_rows.extend_from_slice(&self.active);
+        self.schur_rows.extend_from_slice(&self.order[next..]);
+        if self.schur_rows.len() != nb {
+            return Err(BandSingular {
+                column: self.n_band,
+            });
+        }
+        self.schur_mat.clear();
+        for &r in &self.schur_rows {
+            self.schur_mat
+                .extend_from_slice(&self.border[r * nb..(r + 1) * nb]);
+        }
+        if nb > 0 {
+            self.schur
+                .factor(nb, &self.schur_mat)
+                .map_err(|z| BandSingular {
+                    column: self.n_band + z.index,
+                })?;
+        }
+        Ok(())
+    }
+
+    /// Solve `A x = b` in place: `b` is indexed by row on entry, by unknown on exit.
+    pub fn solve(&mut self, b: &mut [f64]) {
+        let (w, nb, n_band) = (self.w, self.nb, self.n_band);
+        for j in 0..n_band {
+            let bp = b[self.pivot_row[j]];
+            if bp != 0.0 {
+                for &(r, l) in &self.elim[self.elim_ptr[j]..self.elim_ptr[j + 1]] {
+                    b[r] -= l * bp;
+                }
+            }
+        }
+        let mut y: Vec<f64> = self.schur_rows.iter().map(|&r| b[r]).collect();
+        if nb > 0 {
+            self.schur.solve_in_place(&mut y, 1, &mut self.scratch);
+        }
+        let mut x = vec![0.0; n_band + nb];
+        x[n_band..].copy_from_slice(&y);
+        for j in (0..n_band).rev() {
+            let p = self.pivot_row[j];
+            let ps = self.start[p];
+            let mut s = b[p];
+            for c in j + 1..self.end[p] {
+                s -= self.band[p * w + c - ps] * x[c];
+            }
+            for (bi, yb) in y.iter().enumerate() {
+                s -= self.border[p * nb + bi] * yb;
+            }
+            x[j] = s / self.band[p * w + j - ps];
+        }
+        b.copy_from_slice(&x);
+    }
+
+    /// Solve `A^T x = c` in place: `c` is indexed by unknown on entry, by row on exit.
+    pub fn solve_transpose(&mut self, c: &mut [f64]) {
+        let (w, nb, n_band) = (self.w, self.nb, self.n_band);
+        let mut u = vec![0.0; self.nrows];
+        let mut cc = c.to_vec();
+        for j in 0..n_band {
+            let p = self.pivot_row[j];
+            let ps = self.start[p];
+            let up = cc[j] / self.band[p * w + j - ps];
+            u[p] = up;
+            for col in j + 1..self.end[p] {
+                cc[col] -= self.band[p * w + col - ps] * up;
+            }
+            for bi in 0..nb {
+                cc[n_band + bi] -= self.border[p * nb + bi] * up;
+            }
+        }
+        if nb > 0 {
+            let mut ys = cc[n_band..].to_vec();
+            self.schur
+                .solve_transpose_in_place(&mut ys, &mut self.scratch);
+            for (i, &r) in self.schur_rows.iter().enumerate() {
+                u[r] = ys[i];
+            }
+        }
+        for j in (0..n_band).rev() {
+            let p = self.pivot_row[j];
+            let mut acc = 0.0;
+            for &(r, l) in &self.elim[self.elim_ptr[j]..self.elim_ptr[j + 1]] {
+                acc += l * u[r];
+            }
+            u[p] -= acc;
+        }
+        c.copy_from_slice(&u);
+    }
+}
+
+impl BorderedBand {
+    /// Hager–Higham estimate of the 1-norm condition number `||A||_1 ||A^-1||_1` from the
+    /// factors (Higham, *Accuracy and Stability of Numerical Algorithms*, Alg. 15.3); needs the
+    /// rows as assembled, so it is computed from a copy kept before factoring.
+    pub fn condition_estimate(&mut self) -> f64 {
+        let n = self.unknowns();
+        let norm_a = self.norm1;
+        let mut x = vec![1.0 / n as f64; n];
+        let mut est: f64 = 0.0;
+        let mut last_j = usize::MAX;
+        for _ in 0..5 {
+            let mut y = x.clone();
+            self.solve(&mut y);
+            if y.iter().any(|v| !v.is_finite()) {
+                return f64::INFINITY;
+            }
+            est = y.iter().map(|v| v.abs()).sum::<f64>();
+            let mut z: Vec<f64> = y
+                .iter()
+                .map(|v| if *v >= 0.0 { 1.0 } else { -1.0 })
+                .collect();
+            self.solve_transpose(&mut z);
+            let (j, zmax) = z.iter().enumerate().fold((0, 0.0f64), |(bj, bv), (i, v)| {
+                if v.abs() > bv {
+                    (i, v.abs())
+                } else {
+                    (bj, bv)
+                }
+            });
+            let ztx: f64 = z.iter().zip(&x).map(|(a, b)| a * b).sum();
+            if zmax <= ztx || j == last_j {
+                break;
+            }
+            last_j = j;
+            x.iter_mut().for_each(|v| *v = 0.0);
+            x[j] = 1.0;
+        }
+        let mut alt: Vec<f64> = (0..n)
+            .map(|i| {
+                let s = if i % 2 == 0 { 1.0 } else { -1.0 };
+                s * (1.0 + i as f64 / (n as f64 - 1.0).max(1.0))
+            })
+            .collect();
+        self.solve(&mut alt);
+        let a2 = 2.0 * alt.iter().map(|v| v.abs()).sum::<f64>() / (3.0 * n as f64);
+        norm_a * est.max(a2)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Dense check: a random-ish banded system with two border columns.
+    #[test]
+    fn solves_and_transposes_a_bordered_band_system() {
+        let (n_band, nb, w) = (8, 2, 5);
+        let n = n_band + nb;
+        let mut dense = vec![0.0; n * n];
+        let mut bb = BorderedBand::default();
+        bb.reset(n_band, nb, w);
+        let mut seed = 1u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) as f64 / (1u64 << 31) as f64) - 0.5
+        };
+        for r in 0..n {
+            let s = if r < n_band {
+                r.saturating_sub(1)
+            } else {
+                (r - n_band) * 3
+            };
+            let row = bb.push_row(s);
+            for c in s..(s + 3).min(n_band) {
+                let v = rnd();
+                bb.add_band(row, c, v);
+                dense[r * n + c] += v;
+            }
+            for b in 0..nb {
+                let v = rnd();
+                bb.add_border(row, b, v);
+                dense[r * n + n_band + b] += v;
+            }
+        }
+        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+        let mut b: Vec<f64> = (0..n)
+            .map(|r| (0..n).map(|c| dense[r * n + c] * x[c]).sum())
+            .collect();
+        let mut bt: Vec<f64> = (0..n)
+            .map(|c| (0..n).map(|r| dense[r * n + c] * x[r]).sum())
+            .collect();
+        bb.factor().unwrap();
+        bb.solve(&mut b);
+        bb.solve_transpose(&mut bt);
+        for i in 0..n {
+            assert!(
+                (b[i] - x[i]).abs() < 1e-9,
+                "solve {i}: {} vs {}",
+                b[i],
+                x[i]
+            );
+            assert!(
+                (bt[i] - x[i]).abs() < 1e-9,
+                "transpose {i}: {} vs {}",
+                bt[i],
+                x[i]
+            );
+        }
+    }
+}
