@@ -394,6 +394,8 @@ impl<'a> Discrete<'a> {
         let lay = self.lay;
         let (mstar, kn) = (lay.mstar, lay.local());
         let nz = self.z.len();
+        // Border copies of end values (banded form) are not unknowns of the iterate.
+        d.truncate(nz + lay.np);
         let mut dw = vec![0.0; self.w.len()];
         for (q, iv) in self.intervals.iter().enumerate() {
             recover_local(

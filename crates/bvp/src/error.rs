@@ -12,6 +12,15 @@ pub enum Singularity {
         /// Where elimination stopped (global system) or the local block that failed.
         index: usize,
     },
+    /// The condition estimate grows under mesh halving like a power of `1/h` while the
+    /// discretization error shrinks: the discrete systems approach a singular continuous
+    /// problem, one whose homogeneous version has a nontrivial solution.
+    LooksSingular {
+        /// Condition estimate on the coarser mesh.
+        coarse: f64,
+        /// Condition estimate on the halved mesh.
+        fine: f64,
+    },
     /// The system factors, but its condition estimate exceeds what double precision can resolve:
     /// the problem is ill-posed (near a singular one) at these data.
     IllConditioned {

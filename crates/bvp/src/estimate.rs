@@ -27,6 +27,7 @@ const SAMPLES: [f64; 3] = [0.25, 0.5, 0.75];
 
 /// Compare `coarse` with `fine` (the halved mesh).
 pub(crate) fn estimate(
+    for_coarse: bool,
     coarse: &Discrete<'_>,
     fine: &Discrete<'_>,
     atol: f64,
@@ -67,7 +68,14 @@ pub(crate) fn estimate(
                 for j in 0..m {
                     let c = lay.offsets[i] + j;
                     let p = k + m - j;
-                    let e = (vf[c] - vc[c]).abs() / (2f64.powi(p as i32) - 1.0);
+                    let two_p = 2f64.powi(p as i32);
+                    // Error of the fine solution, or (for_coarse) of the coarse one.
+                    let e = (vf[c] - vc[c]).abs()
+                        / if for_coarse {
+                            1.0 - 1.0 / two_p
+                        } else {
+                            two_p - 1.0
+                        };
                     abs[i][j] = abs[i][j].max(e);
                     if controlled.is_some_and(|pairs| !pairs.contains(&(i, j))) {
                         continue;

@@ -95,4 +95,4 @@ pub use mesh::Mesh;
 pub use options::{LinearSolver, SolverOptions};
 pub use problem::{Domain, FnSystem, OdeSystem, Problem};
 pub use solution::Solution;
-pub use solver::{solve, solve_from, Start, StateGuess};
+pub use solver::{solve, solve_from, solve_on_mesh, Start, StateGuess};

@@ -14,6 +14,13 @@ use crate::options::SolverOptions;
 use crate::problem::{OdeSystem, Problem};
 use crate::solution::Solution;
 
+/// Condition estimates above this are checked for growth under mesh halving.
+const SINGULAR_FLOOR: f64 = 1e9;
+/// Growth of the condition estimate under halving that marks a singular continuous problem: a
+/// regular problem's estimate settles (ratio near 1, at most about 2 from the doubled size);
+/// a singular one's grows like `2^p` with `p` the order of the discretization error.
+const SINGULAR_GROWTH: f64 = 8.0;
+
 /// A guess of the state `(u_0, u_0', ..., u_1, ...)` at `x` in `region`.
 pub type StateGuess<'a> = &'a dyn Fn(f64, usize, &mut [f64]);
 
@@ -71,6 +78,27 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(
     problem: &Problem<S, C>,
     options: &SolverOptions,
     start: &Start<'_>,
+) -> Result<Solution, BvpError> {
+    run(problem, options, start, false)
+}
+
+/// Solve the collocation equations on exactly the mesh of `start` (the default uniform mesh if
+/// it gives none), without adapting it: for convergence studies and fixed-grid comparisons. The
+/// diagnostics' error estimate is the difference to the solution on the halved mesh, an estimate
+/// of this solution's own error; the tolerances are not enforced.
+pub fn solve_on_mesh<S: OdeSystem, C: Conditions>(
+    problem: &Problem<S, C>,
+    options: &SolverOptions,
+    start: &Start<'_>,
+) -> Result<Solution, BvpError> {
+    run(problem, options, start, true)
+}
+
+fn run<S: OdeSystem, C: Conditions>(
+    problem: &Problem<S, C>,
+    options: &SolverOptions,
+    start: &Start<'_>,
+    fixed: bool,
 ) -> Result<Solution, BvpError> {
     let clock = Instant::now();
     options.validate()?;
@@ -130,7 +158,7 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(
     let mut best = (f64::INFINITY, 0usize);
     let mut source: Option<Solution> = None;
     for pass in 1..=options.max_mesh_iterations {
-        if 2 * mesh.intervals() > options.max_intervals {
+        if !fixed && 2 * mesh.intervals() > options.max_intervals {
             return Err(BvpError::MeshLimit {
                 max_intervals: options.max_intervals,
                 intervals: best.1,
@@ -142,9 +170,10 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(
             let from = source.as_ref().or(start.previous);
             initialize(&mut coarse, sys, from, start.guess)?;
         }
-        newton_total += coarse
-            .newton(problem, options.atol, options.rtol, options.max_newton)?
-            .iterations;
+        let coarse_report =
+            coarse.newton(problem, options.atol, options.rtol, options.max_newton)?;
+        newton_total += coarse_report.iterations;
+        let coarse_residual = coarse_report.residual;
 
         let mut fine = Discrete::new(&lay, mesh.halved(), coarse.p.clone(), options.linear_solver);
         if !linear {
@@ -154,6 +183,7 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(
         newton_total += report.iterations;
 
         let est = estimate(
+            fixed,
             &coarse,
             &fine,
             options.atol,
@@ -163,25 +193,46 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(
         if est.max_ratio < best.0 {
             best = (est.max_ratio, fine.mesh.intervals());
         }
-        if est.max_ratio <= 1.0 {
-            let cond = fine.condition_estimate();
+        if fixed || est.max_ratio <= 1.0 {
+            let cond = if fixed {
+                coarse.condition_estimate()
+            } else {
+                fine.condition_estimate()
+            };
+            if !fixed && cond > SINGULAR_FLOOR {
+                let coarse_cond = coarse.condition_estimate();
+                if cond > SINGULAR_GROWTH * coarse_cond {
+                    return Err(BvpError::SingularSystem {
+                        kind: Singularity::LooksSingular {
+                            coarse: coarse_cond,
+                            fine: cond,
+                        },
+                        intervals: fine.mesh.intervals(),
+                    });
+                }
+            }
+            let chosen = if fixed { &coarse } else { &fine };
             if !(cond <= options.ill_conditioned) {
                 return Err(BvpError::SingularSystem {
                     kind: Singularity::IllConditioned {
                         condition_estimate: cond,
                     },
-                    intervals: fine.mesh.intervals(),
+                    intervals: chosen.mesh.intervals(),
                 });
             }
             let diagnostics = Diagnostics {
                 k: options.k,
-                intervals: fine.mesh.intervals(),
-                intervals_per_region: (0..fine.mesh.region_count())
-                    .map(|r| fine.mesh.intervals_in(r))
+                intervals: chosen.mesh.intervals(),
+                intervals_per_region: (0..chosen.mesh.region_count())
+                    .map(|r| chosen.mesh.intervals_in(r))
                     .collect(),
                 scaled_error_estimate: est.max_ratio,
                 error_estimate: est.abs.clone(),
-                residual: report.residual,
+                residual: if fixed {
+                    coarse_residual
+                } else {
+                    report.residual
+                },
                 newton_iterations: newton_total,
                 mesh_iterations: pass,
                 condition_estimate: cond,
@@ -189,7 +240,7 @@ pub fn solve_from<S: OdeSystem, C: Conditions>(
                 atol: options.atol,
                 rtol: options.rtol,
             };
-            return Ok(Solution::from_discrete(&fine, diagnostics));
+            return Ok(Solution::from_discrete(chosen, diagnostics));
         }
         let next = next_mesh(&mesh, &est);
         params = fine.p.clone();

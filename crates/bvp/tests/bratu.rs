@@ -1,0 +1,109 @@
+//! Bratu's problem, nonlinear with two solutions: `u'' = -lambda e^u`, `u(0) = u(1) = 0`,
+//! `lambda = 1`. Exact `u = -2 ln( cosh((x - 1/2) t / 2) / cosh(t / 4) )` where `t` solves
+//! `t = sqrt(2 lambda) cosh(t / 4)` (two roots, about 1.517 and 10.939).
+
+use bvp::*;
+
+const LAMBDA: f64 = 1.0;
+
+fn theta_root(mut t: f64) -> f64 {
+    for _ in 0..100 {
+        let g = t - (2.0 * LAMBDA).sqrt() * (t / 4.0).cosh();
+        let dg = 1.0 - (2.0 * LAMBDA).sqrt() * (t / 4.0).sinh() / 4.0;
+        t -= g / dg;
+    }
+    t
+}
+
+fn exact(t: f64, x: f64) -> f64 {
+    -2.0 * (((x - 0.5) * t / 2.0).cosh() / (t / 4.0).cosh()).ln()
+}
+
+fn problem() -> Problem<impl OdeSystem, LinearConditions> {
+    let sys = FnSystem::new(vec![2], |_x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = -LAMBDA * z[0].exp()
+    });
+    let bc = LinearConditions::new()
+        .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 0.0)
+        .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 0.0);
+    Problem::new(sys, bc, Domain::interval(0.0, 1.0).unwrap()).unwrap()
+}
+
+fn check(sol: &Solution, t: f64) {
+    for i in 0..=20 {
+        let x = i as f64 / 20.0;
+        let e = (sol.value(x, 0, 0).unwrap() - exact(t, x)).abs();
+        assert!(e < 1e-9 * (1.0 + exact(t, x).abs()), "x={x}: error {e:e}");
+    }
+}
+
+#[test]
+fn lower_solution_from_zero() {
+    let sol = solve(
+        &problem(),
+        &SolverOptions::default().with_tolerance(1e-10).unwrap(),
+    )
+    .unwrap();
+    check(&sol, theta_root(1.0));
+    assert!(
+        sol.diagnostics().newton_iterations > 2,
+        "nonlinear: Newton iterates"
+    );
+}
+
+#[test]
+fn upper_solution_from_a_high_start() {
+    let guess = |x: f64, _r: usize, z: &mut [f64]| {
+        z[0] = 16.0 * x * (1.0 - x);
+        z[1] = 16.0 * (1.0 - 2.0 * x);
+    };
+    let start = Start::default().guess(&guess);
+    let sol = solve_from(
+        &problem(),
+        &SolverOptions::default().with_tolerance(1e-10).unwrap(),
+        &start,
+    )
+    .unwrap();
+    let t2 = theta_root(11.0);
+    assert!(t2 > 10.0);
+    check(&sol, t2);
+}
+
+#[test]
+fn warm_start_on_a_new_mesh_reuses_the_solution() {
+    let opts = SolverOptions::default().with_tolerance(1e-10).unwrap();
+    let first = solve(&problem(), &opts).unwrap();
+    let again = solve_from(&problem(), &opts, &Start::default().from_solution(&first)).unwrap();
+    check(&again, theta_root(1.0));
+    assert!(again.diagnostics().newton_iterations <= first.diagnostics().newton_iterations);
+}
+
+#[test]
+fn no_solution_past_the_fold_is_a_newton_failure() {
+    // lambda above the fold (about 3.51) has no solution.
+    let sys = FnSystem::new(vec![2], |_x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = -5.0 * z[0].exp()
+    });
+    let bc = LinearConditions::new()
+        .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 0.0)
+        .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 0.0);
+    let prob = Problem::new(sys, bc, Domain::interval(0.0, 1.0).unwrap()).unwrap();
+    let opts = SolverOptions {
+        max_newton: 30,
+        ..Default::default()
+    };
+    match solve(&prob, &opts) {
+        Err(BvpError::NewtonDiverged {
+            iterations,
+            last_correction,
+            ..
+        }) => {
+            assert!(iterations >= 1 && last_correction.is_finite());
+        }
+        Err(BvpError::NonFinite { .. }) => {}
+        other => panic!(
+            "expected a Newton failure, got {:?}",
+            other.map(|s| s.diagnostics().clone())
+        ),
+    }
+}

@@ -1,0 +1,65 @@
+//! Shared helpers of the solver's problem tests: convergence studies on uniform meshes.
+#![allow(dead_code)]
+
+use bvp::{solve_on_mesh, Conditions, Domain, Mesh, OdeSystem, Problem, SolverOptions, Start};
+
+/// Max error of `u_component^(derivative)` against `exact` at 7 points inside every subinterval
+/// (`interior`) and at the mesh points (`mesh`).
+pub struct Errors {
+    pub interior: f64,
+    pub mesh: f64,
+}
+
+pub fn errors_on_uniform_mesh<S: OdeSystem, C: Conditions>(
+    problem: &Problem<S, C>,
+    domain: &Domain,
+    k: usize,
+    per_region: usize,
+    component: usize,
+    derivative: usize,
+    exact: &dyn Fn(f64) -> f64,
+) -> Errors {
+    let opts = SolverOptions {
+        k,
+        ..Default::default()
+    };
+    let mesh = Mesh::uniform(domain, per_region);
+    let sol =
+        solve_on_mesh(problem, &opts, &Start::default().mesh(mesh.clone())).expect("solve on mesh");
+    let mut interior: f64 = 0.0;
+    let mut at_mesh: f64 = 0.0;
+    for r in 0..mesh.region_count() {
+        let pts = mesh.points(r);
+        for w in pts.windows(2) {
+            for i in 1..8 {
+                let x = w[0] + (w[1] - w[0]) * i as f64 / 8.0;
+                let v = sol.value_in_region(r, x, component, derivative).unwrap();
+                interior = interior.max((v - exact(x)).abs());
+            }
+        }
+        for &x in pts {
+            let v = sol.value_in_region(r, x, component, derivative).unwrap();
+            at_mesh = at_mesh.max((v - exact(x)).abs());
+        }
+    }
+    Errors {
+        interior,
+        mesh: at_mesh,
+    }
+}
+
+/// Observed orders `log2(e_N / e_2N)` over a sequence of halvings.
+pub fn observed_orders(errors: &[f64]) -> Vec<f64> {
+    errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
+}
+
+/// Asserts the last observed order from `errors` is within `slack` of `theory` (or above it: a
+/// superconvergent component may beat the bound).
+pub fn assert_order(label: &str, errors: &[f64], theory: f64, slack: f64) {
+    let orders = observed_orders(errors);
+    let last = *orders.last().expect("at least two meshes");
+    assert!(
+        last >= theory - slack,
+        "{label}: observed orders {orders:?} from errors {errors:?}, expected about {theory}"
+    );
+}

@@ -1,0 +1,42 @@
+//! A turning point (an interior layer): `eps u'' = -x u'` on `[-1, 1]`, `u(-1) = -1`, `u(1) = 1`,
+//! exact `u = erf(x / sqrt(2 eps)) / erf(1 / sqrt(2 eps))`; checked through `u'`, which has the
+//! closed form `u' = c exp(-x^2 / (2 eps))`, integrated numerically for `u`.
+
+use bvp::*;
+
+const EPS: f64 = 1e-4;
+
+fn exact_d1(x: f64) -> f64 {
+    // c = 1 / int_0^1 exp(-s^2 / (2 eps)) ds = 1 / (sqrt(pi eps / 2) erf(1/sqrt(2 eps))), erf ~ 1 here.
+    let c = 1.0 / (std::f64::consts::PI * EPS / 2.0).sqrt();
+    c * (-x * x / (2.0 * EPS)).exp()
+}
+
+#[test]
+fn interior_layer_is_found_and_resolved() {
+    let sys = FnSystem::new(vec![2], |x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = -x * z[1] / EPS
+    })
+    .linear();
+    let bc = LinearConditions::new()
+        .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], -1.0)
+        .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 1.0);
+    let prob = Problem::new(sys, bc, Domain::interval(-1.0, 1.0).unwrap()).unwrap();
+    for k in [4, 6] {
+        let opts = SolverOptions::default()
+            .with_k(k)
+            .unwrap()
+            .with_tolerance(1e-8)
+            .unwrap();
+        let sol = solve(&prob, &opts).unwrap();
+        // Symmetry: u(0) = 0 and u odd.
+        assert!(sol.value(0.0, 0, 0).unwrap().abs() < 1e-8);
+        for i in 0..=400 {
+            let x = -0.05 + 0.1 * i as f64 / 400.0;
+            let e = (sol.value(x, 0, 1).unwrap() - exact_d1(x)).abs();
+            assert!(e <= 1e-8 * exact_d1(0.0), "k={k} x={x}: u' error {e:e}");
+            let odd = sol.value(x, 0, 0).unwrap() + sol.value(-x, 0, 0).unwrap();
+            assert!(odd.abs() < 1e-8, "k={k}: not odd at {x}");
+        }
+    }
+}
