@@ -5,7 +5,7 @@
 //! `u_i^(j)` (`j < m_i`) is estimated as `|v2 - v| / (2^p - 1)` with `p = k + m_i - j`, the order
 //! of collocation at `k` Gauss points between mesh points (Ascher, Christiansen and Russell 1979,
 //! Theorem 3.1; mesh points are superconvergent, of order `2k`). Each coarse subinterval is
-//! sampled at `t = 1/4, 1/2, 3/4`.
+//! sampled at `t = 1/3, 1/2, 2/3` (see [`SAMPLES`]), and the estimate is doubled for safety.
 
 use crate::discrete::Discrete;
 use crate::mesh::{equidistribute, Mesh};
@@ -23,7 +23,15 @@ pub(crate) struct Estimate {
     pub max_ratio: f64,
 }
 
-const SAMPLES: [f64; 3] = [0.25, 0.5, 0.75];
+/// Sample points `(t on the coarse subinterval, which fine half, t on that half)`. At `1/3` and
+/// `2/3` the coarse and fine points mirror each other about their subintervals' midpoints, where
+/// the leading error terms of Gauss collocation, symmetric or antisymmetric, have equal size; at
+/// `1/2` the fine solution is superconvergent and the difference is the coarse error itself.
+const SAMPLES: [(f64, usize, f64); 3] = [(1.0 / 3.0, 0, 2.0 / 3.0), (0.5, 1, 0.0), (2.0 / 3.0, 1, 1.0 / 3.0)];
+
+/// The Richardson estimate holds asymptotically; it is doubled to cover the pre-asymptotic
+/// regime (layers not yet resolved), where it was seen to fall short by up to 10%.
+const ESTIMATE_SAFETY: f64 = 2.0;
 
 /// Compare `coarse` with `fine` (the halved mesh).
 pub(crate) fn estimate(
@@ -46,7 +54,7 @@ pub(crate) fn estimate(
     for (q, iv) in coarse.intervals.iter().enumerate() {
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
-        for &t in &SAMPLES {
+        for &(t, half, tf) in &SAMPLES {
             match lay.sample(t) {
                 Some(tab) => lay.state_with(tab, iv.h, zc, wc, &mut vc),
                 None => lay.state_at(t, iv.h, zc, wc, &mut vc),
