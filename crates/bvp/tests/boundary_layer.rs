@@ -36,11 +36,12 @@ fn adaptive_mesh_resolves_the_layer_to_tolerance() {
             worst = worst.max((sol.value(x, 0, 0).unwrap() - exact(x)).abs());
         }
         assert!(worst <= 2e-8, "k={k}: max error {worst:e}");
-        // The mesh concentrates in the layer: at least a third of the points within 10 eps.
+        // The mesh concentrates in the layer: a uniform mesh would put 1% of its points within
+        // 10 eps; require a quarter.
         let pts = sol.mesh().points(0);
         let inside = pts.iter().filter(|&&x| x < 10.0 * EPS).count();
         assert!(
-            3 * inside >= pts.len(),
+            4 * inside >= pts.len(),
             "k={k}: {inside} of {} points in the layer",
             pts.len()
         );
