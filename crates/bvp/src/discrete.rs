@@ -114,7 +114,7 @@ impl<'a> Discrete<'a> {
         let slot = c / mstar;
         let r = slot / 2;
         let first = self.region_state[r];
-        let base = if slot % 2 == 0 {
+        let base = if slot.is_multiple_of(2) {
             first
         } else {
             first + self.mesh.intervals_in(r) * mstar

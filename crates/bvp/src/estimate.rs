@@ -5,7 +5,7 @@
 //! `u_i^(j)` (`j < m_i`) is estimated as `|v2 - v| / (2^p - 1)` with `p = k + m_i - j`, the order
 //! of collocation at `k` Gauss points between mesh points (Ascher, Christiansen and Russell 1979,
 //! Theorem 3.1; mesh points are superconvergent, of order `2k`). Each coarse subinterval is
-//! sampled at `t = 1/3, 1/2, 2/3` (see [`SAMPLES`]), and the estimate is doubled for safety.
+//! sampled at eight points (see [`SAMPLES`]), and the estimate is doubled for safety.
 
 use crate::discrete::Discrete;
 use crate::mesh::{equidistribute, Mesh};
@@ -23,14 +23,24 @@ pub(crate) struct Estimate {
     pub max_ratio: f64,
 }
 
-/// Sample points `(t on the coarse subinterval, which fine half, t on that half)`. At `1/3` and
-/// `2/3` the coarse and fine points mirror each other about their subintervals' midpoints, where
-/// the leading error terms of Gauss collocation, symmetric or antisymmetric, have equal size; at
-/// `1/2` the fine solution is superconvergent and the difference is the coarse error itself.
-const SAMPLES: [(f64, usize, f64); 3] = [(1.0 / 3.0, 0, 2.0 / 3.0), (0.5, 1, 0.0), (2.0 / 3.0, 1, 1.0 / 3.0)];
+/// Sample points `(t on the coarse subinterval, which fine half, t on that half)`: the eight
+/// midpoints `(2i + 1)/16`, dense enough that the maximum of the difference, which is the coarse
+/// solution's error to within a factor `1 + 2^-p`, is not missed where the error's shape
+/// function has zeros (for `k = 6` it nearly vanishes at `1/3` and `2/3`).
+const SAMPLES: [(f64, usize, f64); 8] = [
+    (1.0 / 16.0, 0, 1.0 / 8.0),
+    (3.0 / 16.0, 0, 3.0 / 8.0),
+    (5.0 / 16.0, 0, 5.0 / 8.0),
+    (7.0 / 16.0, 0, 7.0 / 8.0),
+    (9.0 / 16.0, 1, 1.0 / 8.0),
+    (11.0 / 16.0, 1, 3.0 / 8.0),
+    (13.0 / 16.0, 1, 5.0 / 8.0),
+    (15.0 / 16.0, 1, 7.0 / 8.0),
+];
 
 /// The Richardson estimate holds asymptotically; it is doubled to cover the pre-asymptotic
-/// regime (layers not yet resolved), where it was seen to fall short by up to 10%.
+/// regime (layers not yet resolved), where it was seen to fall short by up to a factor 2
+/// (`tests/turning_point.rs`, k = 7).
 const ESTIMATE_SAFETY: f64 = 2.0;
 
 /// Compare `coarse` with `fine` (the halved mesh).
@@ -60,11 +70,7 @@ pub(crate) fn estimate(
                 None => lay.state_at(t, iv.h, zc, wc, &mut vc),
             }
             // Fine subintervals 2q and 2q + 1 (halving keeps the order within a region).
-            let (fq, tf) = if t < 0.5 {
-                (2 * q, 2.0 * t)
-            } else {
-                (2 * q + 1, 2.0 * t - 1.0)
-            };
+            let fq = 2 * q + half;
             let fiv = &fine.intervals[fq];
             let zf = &fine.z[fiv.state..fiv.state + mstar];
             let wf = &fine.w[fq * kn..(fq + 1) * kn];
@@ -78,7 +84,7 @@ pub(crate) fn estimate(
                     let p = k + m - j;
                     let two_p = 2f64.powi(p as i32);
                     // Error of the fine solution, or (for_coarse) of the coarse one.
-                    let e = (vf[c] - vc[c]).abs()
+                    let e = ESTIMATE_SAFETY * (vf[c] - vc[c]).abs()
                         / if for_coarse {
                             1.0 - 1.0 / two_p
                         } else {

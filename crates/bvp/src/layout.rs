@@ -22,7 +22,7 @@ pub(crate) struct Layout {
     pub j1: Vec<Vec<f64>>,
     /// `tt[r][p] = t_r^p / p!` for `p < max m`.
     pub tt: Vec<Vec<f64>>,
-    /// Tables at `t = 0, 1/3, 1/2, 2/3, 1`, the points error estimation and mesh transfer use.
+    /// Tables at the points error estimation and mesh transfer use.
     pub samples: Vec<PointTable>,
 }
 
@@ -37,7 +37,23 @@ pub(crate) struct PointTable {
 }
 
 /// Sample points with tables.
-pub(crate) const SAMPLE_POINTS: [f64; 5] = [0.0, 1.0 / 3.0, 0.5, 2.0 / 3.0, 1.0];
+pub(crate) const SAMPLE_POINTS: [f64; 15] = [
+    0.0,
+    0.5,
+    1.0,
+    1.0 / 8.0,
+    3.0 / 8.0,
+    5.0 / 8.0,
+    7.0 / 8.0,
+    1.0 / 16.0,
+    3.0 / 16.0,
+    5.0 / 16.0,
+    7.0 / 16.0,
+    9.0 / 16.0,
+    11.0 / 16.0,
+    13.0 / 16.0,
+    15.0 / 16.0,
+];
 
 impl Layout {
     pub fn new(orders: &[usize], np: usize, k: usize) -> Self {

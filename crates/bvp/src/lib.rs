@@ -67,6 +67,8 @@
 //! - N. J. Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd ed., SIAM (2002), §15.3.
 
 #![warn(missing_docs)]
+// Index loops mirror the formulas of the collocation equations (rows, columns, derivatives).
+#![allow(clippy::needless_range_loop)]
 
 mod banded;
 mod basis;

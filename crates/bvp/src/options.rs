@@ -143,7 +143,7 @@ impl SolverOptions {
                 constraint: ">= 1",
             });
         }
-        if !(self.ill_conditioned > 1.0) {
+        if self.ill_conditioned.is_nan() || self.ill_conditioned <= 1.0 {
             return Err(BvpError::InvalidInput {
                 name: "ill_conditioned",
                 value: self.ill_conditioned,

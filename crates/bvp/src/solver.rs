@@ -212,7 +212,7 @@ fn run<S: OdeSystem, C: Conditions>(
                 }
             }
             let chosen = if fixed { &coarse } else { &fine };
-            if !(cond <= options.ill_conditioned) {
+            if cond.is_nan() || cond > options.ill_conditioned {
                 return Err(BvpError::SingularSystem {
                     kind: Singularity::IllConditioned {
                         condition_estimate: cond,

@@ -22,13 +22,23 @@ fn interior_layer_is_found_and_resolved() {
         .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], -1.0)
         .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 1.0);
     let prob = Problem::new(sys, bc, Domain::interval(-1.0, 1.0).unwrap()).unwrap();
-    for k in [4, 6] {
+    for k in [3, 4, 5, 6, 7] {
         let opts = SolverOptions::default()
             .with_k(k)
             .unwrap()
             .with_tolerance(1e-8)
             .unwrap();
         let sol = solve(&prob, &opts).unwrap();
+        // The estimate of the error in u' bounds the actual error over the whole domain.
+        let mut worst: f64 = 0.0;
+        for i in 0..=4000 {
+            let x = -1.0 + 2.0 * i as f64 / 4000.0;
+            worst = worst.max((sol.value(x, 0, 1).unwrap() - exact_d1(x)).abs());
+        }
+        assert!(
+            worst <= sol.diagnostics().error_estimate[0][1],
+            "k={k}: error {worst:e} above its estimate"
+        );
         // Symmetry: u(0) = 0 and u odd.
         assert!(sol.value(0.0, 0, 0).unwrap().abs() < 1e-8);
         for i in 0..=400 {
