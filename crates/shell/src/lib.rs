@@ -49,6 +49,7 @@
 
 mod coefficients;
 mod error;
+pub mod formulations;
 mod groups;
 mod regime;
 mod ring;

@@ -1,0 +1,91 @@
+//! The typed error of the collocation routes.
+
+use crate::regime::Regime;
+use bvp::BvpError;
+
+/// Why a collocation route could not give an answer. Never a NaN: every input outside a route's
+/// range, and every failure of the solver, gives one of these.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum FormulationError {
+    /// `Omega = 0` (`wbar^2 = 0`): `H3 = H4 = 0`, so Eq. 6 no longer fixes the uniform mode
+    /// `z = const` and the sixth-order problem is singular. The coupled Eq. 5 route is regular
+    /// there.
+    #[error(
+        "{route}: Omega = 0 (wbar^2 = 0) makes Eq. 6 singular (H3 = 0: the uniform mode z = \
+         const is free); use the coupled Eq. 5 route (colloc-coupled) for the ring at rest"
+    )]
+    Static {
+        /// The route that refused.
+        route: &'static str,
+    },
+    /// The Dodge closure needs the subcritical roots (an imaginary pair `+-i b1` and two complex
+    /// pairs off the imaginary axis); at or past the critical speed they do not exist.
+    #[error(
+        "{route}: the characteristic cubic (Eq. 10) is {regime} (discriminant {discriminant:e} \
+         must be < 0, i.e. below the critical speed); the Dodge closure needs modes that grow \
+         and decay away from the load"
+    )]
+    NotSubcritical {
+        /// The route that refused.
+        route: &'static str,
+        /// The classification found.
+        regime: Regime,
+        /// The discriminant of the cubic.
+        discriminant: f64,
+    },
+    /// The companion-matrix eigensolver failed.
+    #[error("colloc-dodge: the eigensolver of the 6x6 companion matrix failed: {reason}")]
+    Eigen {
+        /// faer's report.
+        reason: String,
+    },
+    /// The boundary-value problem is singular or too ill-conditioned to trust at these data:
+    /// the ring is at (or numerically at) a modal resonance `D(n) = 0` or the critical speed.
+    #[error(
+        "{route}: the boundary-value problem is singular at these data (condition estimate \
+         {condition_estimate:e} on {intervals} subintervals); nearest modal resonance: n = \
+         {nearest_mode}, relative modal stiffness D(n)/A2 = {relative_modal_stiffness:e}"
+    )]
+    Singular {
+        /// The route that failed.
+        route: &'static str,
+        /// The solver's condition estimate (infinite for an exactly zero pivot).
+        condition_estimate: f64,
+        /// Mesh size when the singularity was detected.
+        intervals: usize,
+        /// The wavenumber `n` with the smallest `|D(n)|` (MATH.md section 6), `n <= 256`.
+        nearest_mode: u32,
+        /// `D(n) / A2` at that wavenumber.
+        relative_modal_stiffness: f64,
+    },
+    /// Any other failure of the solver (mesh limit, options out of range, ...).
+    #[error("{route}: {source}")]
+    Solver {
+        /// The route that failed.
+        route: &'static str,
+        /// The solver's error.
+        #[source]
+        source: BvpError,
+    },
+    /// The requested tolerance is not finite and positive, or `k` is out of range.
+    #[error("{name} = {value}: must satisfy {constraint}")]
+    InvalidOption {
+        /// The option's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The constraint it breaks.
+        constraint: &'static str,
+    },
+    /// The solver returned, but a derived quantity came out non-finite.
+    #[error("{route}: {quantity} is not finite ({value})")]
+    NonFinite {
+        /// The route.
+        route: &'static str,
+        /// Which quantity.
+        quantity: &'static str,
+        /// The value found.
+        value: f64,
+    },
+}

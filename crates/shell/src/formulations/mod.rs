@@ -1,0 +1,299 @@
+//! # The ring as boundary-value problems for the `bvp` collocation solver
+//!
+//! Dodge checked Eq. 15 against a numerical solution of the sixth-order equation set. Here that
+//! check becomes a family of collocation routes, each a [`bvp::Problem`] built from the
+//! [`Coefficients`], solved to a tolerance and compared (in the root package's tests) with the
+//! closed forms of the `analytic` crate:
+//!
+//! | [`Route`] | equations | conditions | answer |
+//! |---|---|---|---|
+//! | [`Route::DodgeClosure`] | Eq. 6 on `(-pi, 0)`, `(0, pi)` | 13a-f + modal closure ([`dodge::conditions`]) | Eq. 15 |
+//! | [`Route::CompleteRing`] | Eq. 6 | six jumps at the load + periodicity ([`complete_ring`]) | the single-valued ring |
+//! | [`Route::Coupled`] | Eq. 5, orders (4, 2) | four jumps of `z`, two of `psi`, periodicity, gauge ([`coupled`]) | the single-valued ring, also at `Omega = 0` |
+//!
+//! The complete-ring routes also come as the even half ring `[0, pi]` ([`Geometry::HalfRing`]).
+//!
+//! ## Tolerance
+//! [`RouteOptions::tol`] is passed to the solver as `rtol = tol` and `atol = tol * s`, where
+//! `s = (|P*|/pi) (1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|)` bounds the amplitude of the Fourier
+//! series of `z - z_p` ([`deflection_scale`]), i.e. the size of the load's deflection. The solver
+//! accepts when the estimated error of every `z^(j)`, `j < 6` (and `psi`, `psi'`), is below
+//! `atol + rtol |z^(j)|`: the higher derivatives are hundreds of times larger than `z` and are
+//! held mainly by `rtol`, `z` itself by `atol`, so the error of `z` is about `tol` relative to
+//! its largest value. The agreement measure used in the tests is
+//! `max_theta |z_a - z_b| / max_theta |z_b|`.
+//!
+//! ## Regimes
+//! - `Omega = 0`: the Eq. 6 routes return [`FormulationError::Static`] (Eq. 6 does not fix the
+//!   uniform mode); use [`Route::Coupled`].
+//! - At or past the critical speed the Dodge closure returns
+//!   [`FormulationError::NotSubcritical`]; the complete-ring routes still solve.
+//! - Near a modal resonance `D(n) = 0` or the critical speed, every answer carries the solver's
+//!   condition estimate and the nearest resonance; where the collocation system is singular (or
+//!   its condition estimate exceeds the solver's limit) the route returns
+//!   [`FormulationError::Singular`]. No route returns NaN.
+//!
+//! ## Example
+//! ```
+//! use shell::formulations::{solve_route, Geometry, Route, RouteOptions};
+//! use shell::{Coefficients, Groups};
+//!
+//! let c = Coefficients::new(&Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0)?);
+//! let opts = RouteOptions::default();
+//! let ring = solve_route(&c, Route::CompleteRing, Geometry::HalfRing, &opts)?;
+//! let coupled = solve_route(&c, Route::Coupled, Geometry::TwoRegion, &opts)?;
+//! let dodge = solve_route(&c, Route::DodgeClosure, Geometry::TwoRegion, &opts)?;
+//! // Public case 1 (40-digit reference): the complete ring and Eq. 15 at the load.
+//! assert!((ring.z(0.0) + 0.0030143207106972879).abs() < 1e-12);
+//! assert!((coupled.z(0.0) - ring.z(0.0)).abs() < 1e-12);
+//! assert!((dodge.z(0.0) + 0.0032272215125287003).abs() < 1e-12);
+//! // psi closes around the ring for the complete ring, not for Eq. 15 (MATH.md section 7).
+//! assert!(ring.closure_gap().abs() < 1e-9 && dodge.closure_gap().abs() > 1e-3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! ## References
+//! Dodge (1965), Eqs. 5, 6-10, 13a-f, 14, 15; MATH.md sections 3-7.
+
+pub mod complete_ring;
+pub mod coupled;
+pub mod dodge;
+mod error;
+mod modes;
+mod solution;
+
+pub use complete_ring::Eq6;
+pub use coupled::Eq5;
+pub use error::FormulationError;
+pub use modes::Modes;
+pub use solution::{Physical, RingSolution, RouteReport};
+
+use crate::coefficients::Coefficients;
+use crate::regime::Regime;
+use bvp::{solve, BvpError, Domain, Problem, Singularity, SolverOptions};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Which boundary-value problem to solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Route {
+    /// Eq. 6 with the Dodge closure (13a-f and the modal conditions): reproduces Eq. 15.
+    DodgeClosure,
+    /// Eq. 6 with the six jumps at the load and periodicity: the single-valued ring.
+    CompleteRing,
+    /// The coupled Eq. 5 (`z` and `psi`): the single-valued ring, regular at `Omega = 0`.
+    Coupled,
+}
+
+impl Route {
+    /// The command-line name: `colloc-dodge`, `colloc-ring`, `colloc-coupled`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Route::DodgeClosure => "colloc-dodge",
+            Route::CompleteRing => "colloc-ring",
+            Route::Coupled => "colloc-coupled",
+        }
+    }
+}
+
+/// On which domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Geometry {
+    /// `[-pi, 0, pi]`: two regions meeting at the load.
+    TwoRegion,
+    /// `[0, pi]`, using the symmetry of the radial load (`z` even, `psi` odd).
+    HalfRing,
+}
+
+/// Settings of a route: the tolerance and the number of Gauss points.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RouteOptions {
+    /// Relative tolerance on `z` (see the module documentation); default `1e-10`.
+    pub tol: f64,
+    /// Gauss points per subinterval, `1..=7`; default 6.
+    pub k: usize,
+    /// Limit on the solver's subintervals; default 20 000.
+    pub max_intervals: usize,
+}
+
+impl Default for RouteOptions {
+    fn default() -> Self {
+        Self {
+            tol: 1e-10,
+            k: 6,
+            max_intervals: 20_000,
+        }
+    }
+}
+
+impl RouteOptions {
+    /// Default options at tolerance `tol`.
+    ///
+    /// # Errors
+    /// [`FormulationError::InvalidOption`] unless `1e-14 <= tol < 1`.
+    pub fn with_tolerance(tol: f64) -> Result<Self, FormulationError> {
+        let o = Self {
+            tol,
+            ..Self::default()
+        };
+        o.validate()?;
+        Ok(o)
+    }
+
+    /// Checks the fields.
+    ///
+    /// # Errors
+    /// [`FormulationError::InvalidOption`] naming the bad field.
+    pub fn validate(&self) -> Result<(), FormulationError> {
+        if !(self.tol >= 1e-14 && self.tol < 1.0) {
+            return Err(FormulationError::InvalidOption {
+                name: "tol",
+                value: self.tol,
+                constraint: "1e-14 <= tol < 1",
+            });
+        }
+        if !(1..=7).contains(&self.k) {
+            return Err(FormulationError::InvalidOption {
+                name: "k",
+                value: self.k as f64,
+                constraint: "1 <= k <= 7",
+            });
+        }
+        if self.max_intervals < 2 {
+            return Err(FormulationError::InvalidOption {
+                name: "max_intervals",
+                value: self.max_intervals as f64,
+                constraint: ">= 2",
+            });
+        }
+        Ok(())
+    }
+
+    /// The solver's options for coefficients `c`: `rtol = tol`, `atol = tol * s` with
+    /// `s = `[`deflection_scale`]`(c)`.
+    pub fn solver_options(&self, c: &Coefficients) -> SolverOptions {
+        SolverOptions {
+            k: self.k,
+            atol: self.tol * deflection_scale(c).max(f64::MIN_POSITIVE),
+            rtol: self.tol,
+            max_intervals: self.max_intervals,
+            ..SolverOptions::default()
+        }
+    }
+}
+
+/// A bound on the amplitude of `z - z_p`, `(|P*|/pi) (1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|)`, from
+/// the Fourier series of the complete ring (MATH.md section 6) without cancellation; used only to
+/// scale the absolute tolerance. Zero for `P* = 0`.
+pub fn deflection_scale(c: &Coefficients) -> f64 {
+    let mut sum = 1.0 / c.a2.abs();
+    for n in 1..=64 {
+        let d = c.modal_stiffness(n as f64).abs();
+        if d > 0.0 && d.is_finite() {
+            sum += 2.0 / d;
+        }
+    }
+    let s = c.pstar.abs() / PI * sum;
+    if s.is_finite() {
+        s
+    } else {
+        f64::MAX
+    }
+}
+
+/// The wavenumber `n <= 256` with the smallest `|D(n)|` (MATH.md section 6) and `D(n) / A2`.
+pub fn nearest_resonance(c: &Coefficients) -> (u32, f64) {
+    (0..=256u32)
+        .map(|n| (n, c.modal_stiffness(f64::from(n)) / c.a2))
+        .filter(|(_, d)| d.is_finite())
+        .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .unwrap_or((0, 1.0))
+}
+
+/// Solves one route.
+///
+/// # Errors
+/// [`FormulationError::Static`] for the Eq. 6 routes at `Omega = 0`;
+/// [`FormulationError::NotSubcritical`] for the Dodge closure at or past the critical speed, and
+/// [`FormulationError::InvalidOption`] for it on the half ring (it is stated on two regions);
+/// [`FormulationError::Singular`] where the collocation system is singular;
+/// [`FormulationError::Solver`] for any other solver failure.
+pub fn solve_route(
+    c: &Coefficients,
+    route: Route,
+    geometry: Geometry,
+    options: &RouteOptions,
+) -> Result<RingSolution, FormulationError> {
+    options.validate()?;
+    let name = route.name();
+    if route != Route::Coupled && c.regime() == Regime::Static {
+        return Err(FormulationError::Static { route: name });
+    }
+    let opts = options.solver_options(c);
+    let fail = |e: BvpError| map_error(c, name, e);
+    let two = || Domain::new(vec![-PI, 0.0, PI]);
+    let half = || Domain::interval(0.0, PI);
+    let mut modes = None;
+    let solution = match (route, geometry) {
+        (Route::DodgeClosure, Geometry::TwoRegion) => {
+            let m = Modes::new(c)?;
+            let bc = dodge::conditions(c, &m);
+            modes = Some(m);
+            let problem = Problem::new(Eq6::new(c), bc, two().map_err(fail)?).map_err(fail)?;
+            solve(&problem, &opts).map_err(fail)?
+        }
+        (Route::DodgeClosure, _) => {
+            return Err(FormulationError::InvalidOption {
+                name: "geometry",
+                value: f64::NAN,
+                constraint: "the Dodge closure is stated on two regions (no half ring)",
+            })
+        }
+        (Route::CompleteRing, Geometry::TwoRegion) => {
+            let bc = complete_ring::two_region_conditions(c);
+            let problem = Problem::new(Eq6::new(c), bc, two().map_err(fail)?).map_err(fail)?;
+            solve(&problem, &opts).map_err(fail)?
+        }
+        (Route::CompleteRing, _) => {
+            let bc = complete_ring::half_ring_conditions(c);
+            let problem = Problem::new(Eq6::new(c), bc, half().map_err(fail)?).map_err(fail)?;
+            solve(&problem, &opts).map_err(fail)?
+        }
+        (Route::Coupled, Geometry::TwoRegion) => {
+            let bc = coupled::two_region_conditions(c);
+            let problem =
+                Problem::new(Eq5::with_gauge(c), bc, two().map_err(fail)?).map_err(fail)?;
+            solve(&problem, &opts).map_err(fail)?
+        }
+        (Route::Coupled, _) => {
+            let bc = coupled::half_ring_conditions(c);
+            let problem = Problem::new(Eq5::new(c), bc, half().map_err(fail)?).map_err(fail)?;
+            solve(&problem, &opts).map_err(fail)?
+        }
+    };
+    RingSolution::new(*c, route, geometry, solution, modes)
+}
+
+fn map_error(c: &Coefficients, route: &'static str, e: BvpError) -> FormulationError {
+    match e {
+        BvpError::SingularSystem { kind, intervals } => {
+            let condition_estimate = match kind {
+                Singularity::IllConditioned { condition_estimate } => condition_estimate,
+                _ => f64::INFINITY,
+            };
+            let (nearest_mode, relative_modal_stiffness) = nearest_resonance(c);
+            FormulationError::Singular {
+                route,
+                condition_estimate,
+                intervals,
+                nearest_mode,
+                relative_modal_stiffness,
+            }
+        }
+        source => FormulationError::Solver { route, source },
+    }
+}
