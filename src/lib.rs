@@ -23,5 +23,6 @@
 //! ```
 
 pub mod cli;
+pub mod colloc;
 pub mod output;
 pub mod routes;

@@ -17,6 +17,12 @@ pub enum Method {
     RingClosed,
     /// The complete ring, Fourier series of the coupled system.
     RingSeries,
+    /// Collocation of Eq. 6 with the Dodge closure (reproduces Eq. 15).
+    CollocDodge,
+    /// Collocation of Eq. 6 with the six jumps and periodicity (the complete ring).
+    CollocRing,
+    /// Collocation of the coupled Eq. 5 (the complete ring, also at rest).
+    CollocCoupled,
 }
 
 impl Method {
@@ -26,6 +32,9 @@ impl Method {
             Method::Eq15 => "eq15",
             Method::RingClosed => "ring-closed",
             Method::RingSeries => "ring-series",
+            Method::CollocDodge => "colloc-dodge",
+            Method::CollocRing => "colloc-ring",
+            Method::CollocCoupled => "colloc-coupled",
         }
     }
 
@@ -35,6 +44,20 @@ impl Method {
             Method::Eq15 => "Eq. 15 as published (Dodge closure)",
             Method::RingClosed => "complete ring, closed form",
             Method::RingSeries => "complete ring, Fourier series of Eq. 5a",
+            Method::CollocDodge => "collocation of Eq. 6, Dodge closure (Eq. 15)",
+            Method::CollocRing => "complete ring, collocation of Eq. 6",
+            Method::CollocCoupled => "complete ring, collocation of the coupled Eq. 5",
+        }
+    }
+
+    /// The boundary-value formulation of a collocation method.
+    pub fn collocation_route(self) -> Option<shell::formulations::Route> {
+        use shell::formulations::Route;
+        match self {
+            Method::CollocDodge => Some(Route::DodgeClosure),
+            Method::CollocRing => Some(Route::CompleteRing),
+            Method::CollocCoupled => Some(Route::Coupled),
+            _ => None,
         }
     }
 }
@@ -45,12 +68,21 @@ pub struct RouteOptions {
     /// Truncation tolerance of `ring-series`, relative to the load-point deflection scale
     /// ([`RingSeries::deflection_scale`]). Default `1e-15`.
     pub series_rel_tol: f64,
+    /// Collocation routes: solve the complete ring on the half ring `[0, pi]`. Default `false`.
+    pub half_ring: bool,
+    /// Collocation routes: tolerance, relative to the deflection. Default `1e-10`.
+    pub tol: f64,
+    /// Collocation routes: Gauss points per subinterval. Default 6.
+    pub k: usize,
 }
 
 impl Default for RouteOptions {
     fn default() -> Self {
         Self {
             series_rel_tol: 1e-15,
+            half_ring: false,
+            tol: 1e-10,
+            k: 6,
         }
     }
 }
@@ -102,6 +134,9 @@ pub struct Diagnostics {
     /// Rigorous truncation bound on `psi` (`ring-series`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub truncation_bound_psi: Option<f64>,
+    /// The collocation solver's report (mesh, error estimate, iterations), collocation routes.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub collocation: Option<crate::colloc::CollocationDiagnostics>,
 }
 
 /// The answer of a route at the requested angles.
@@ -123,6 +158,9 @@ pub struct RouteResult {
     pub integral_of_z: f64,
     /// The tangential closure gap (integral of `psi'` around the ring, MATH.md section 7).
     pub closure_gap: f64,
+    /// `psi(pi) - psi(-pi)` taken directly from the solution (collocation routes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub psi_jump: Option<f64>,
     /// How the solve went.
     pub diagnostics: Diagnostics,
 }
@@ -134,6 +172,9 @@ pub enum RouteError {
     /// The closed form or series refused the input.
     #[error(transparent)]
     Analytic(#[from] AnalyticError),
+    /// A collocation route failed (regime, singular system, solver).
+    #[error(transparent)]
+    Formulation(#[from] shell::formulations::FormulationError),
     /// An angle is not finite.
     #[error("theta[{index}] = {value}: must be finite")]
     Theta {
@@ -172,6 +213,7 @@ pub fn run_route(
         repeats: 1,
         ..Diagnostics::default()
     };
+    let mut psi_jump = None;
     let (z, psi, integral_of_z, closure_gap, roots) = match method {
         Method::Eq15 => {
             let e = Eq15::new(&c)?;
@@ -205,6 +247,14 @@ pub fn run_route(
             let roots = CubicRoots::new(&c).ok();
             (z, Some(psi), s.integral_of_z(), s.closure_gap(), roots)
         }
+        Method::CollocDodge | Method::CollocRing | Method::CollocCoupled => {
+            let route = method.collocation_route().expect("a collocation method");
+            let o = &options;
+            let r = crate::colloc::run(route, &c, thetas, o.half_ring, o.tol, o.k)?;
+            psi_jump = Some(r.psi_jump);
+            diagnostics.collocation = Some(r.diagnostics);
+            (r.z, Some(r.psi), r.integral_of_z, r.closure_gap, r.roots)
+        }
     };
     diagnostics.solve_seconds = start.elapsed().as_secs_f64();
     let name = method.name();
@@ -235,6 +285,7 @@ pub fn run_route(
         roots: roots.as_ref().map(RootsReport::from),
         integral_of_z,
         closure_gap,
+        psi_jump,
         diagnostics,
     })
 }

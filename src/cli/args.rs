@@ -88,6 +88,15 @@ pub struct SolveArgs {
     /// Solution method.
     #[arg(long, value_enum, default_value_t = Method::RingClosed)]
     pub method: Method,
+    /// Collocation methods: solve the complete ring on the half ring [0, pi] by symmetry.
+    #[arg(long)]
+    pub half_ring: bool,
+    /// Collocation methods: tolerance, relative to the load's deflection (1e-14 <= T < 1).
+    #[arg(long, default_value_t = 1e-10)]
+    pub tol: f64,
+    /// Collocation methods: Gauss points per subinterval (1..=7).
+    #[arg(long, default_value_t = 6)]
+    pub k: usize,
     /// Repeat the solve N times (the reported time is the median).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
     pub repeat: u32,

@@ -74,7 +74,12 @@ impl Problem {
 fn solve(a: &SolveArgs, groups: &Groups, thetas: &[f64]) -> Result<(RouteResult, f64), CliError> {
     let mut with_load = thetas.to_vec();
     with_load.push(0.0);
-    let options = RouteOptions::default();
+    let options = RouteOptions {
+        half_ring: a.half_ring,
+        tol: a.tol,
+        k: a.k,
+        ..RouteOptions::default()
+    };
     let wrap = |source: RouteError| match source {
         RouteError::Theta { .. } => CliError::Theta { source },
         source => CliError::Route {
@@ -254,6 +259,24 @@ pub fn render(r: &SolveReport<'_>) -> String {
     let d = &res.diagnostics;
     if let (Some(n), Some(b)) = (d.series_terms, d.truncation_bound_z) {
         s += &format!("series: {n} terms, truncation bound on z {}\n", sci(b, 2));
+    }
+    if let Some(c) = &d.collocation {
+        s += &format!(
+            "collocation ({}, k = {}, tol {}): {} subintervals, {} mesh passes, {} Newton steps, \
+             scaled error estimate {}, condition estimate {}\n",
+            if c.geometry == shell::formulations::Geometry::HalfRing {
+                "half ring"
+            } else {
+                "two regions"
+            },
+            c.k,
+            sci(c.tol, 1),
+            c.intervals,
+            c.mesh_iterations,
+            c.newton_iterations,
+            sci(c.scaled_error_estimate, 2),
+            sci(c.condition_estimate, 2)
+        );
     }
     s += &format!(
         "solve time (median of {}): {:.2} us\n",
