@@ -21,7 +21,17 @@ use crate::sparse::SparseSystem;
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct NewtonReport {
     pub iterations: usize,
-    pub residual: f64,
+}
+
+/// Buffers of a finished [`Discrete`], handed to the next one so that a solve allocates its
+/// per-subinterval blocks once rather than once per mesh.
+#[derive(Default)]
+pub(crate) struct Spare {
+    blocks: Vec<LocalBlock>,
+    band: BorderedBand,
+    scratch: Scratch,
+    z: Vec<f64>,
+    w: Vec<f64>,
 }
 
 /// Unknowns and condensed blocks on one mesh.
@@ -50,7 +60,13 @@ pub(crate) struct Discrete<'a> {
 
 impl<'a> Discrete<'a> {
     /// Zero unknowns on `mesh`, parameters `p`.
-    pub fn new(lay: &'a Layout, mesh: Mesh, p: Vec<f64>, solver: LinearSolver) -> Self {
+    pub fn new(
+        lay: &'a Layout,
+        mesh: Mesh,
+        p: Vec<f64>,
+        solver: LinearSolver,
+        spare: Spare,
+    ) -> Self {
         let mstar = lay.mstar;
         let mut intervals = Vec::with_capacity(mesh.intervals());
         let mut region_state = Vec::with_capacity(mesh.region_count());
@@ -69,18 +85,30 @@ impl<'a> Discrete<'a> {
             state += mstar;
         }
         let nint = intervals.len();
+        let Spare {
+            mut blocks,
+            band,
+            scratch,
+            mut z,
+            mut w,
+        } = spare;
+        blocks.resize_with(nint, LocalBlock::default);
+        z.clear();
+        z.resize(state, 0.0);
+        w.clear();
+        w.resize(nint * lay.local(), 0.0);
         Self {
             lay,
             mesh,
             intervals,
             region_state,
-            z: vec![0.0; state],
-            w: vec![0.0; nint * lay.local()],
+            z,
+            w,
             p,
-            blocks: vec![LocalBlock::default(); nint],
-            scratch: Scratch::default(),
+            blocks,
+            scratch,
             solver,
-            band: BorderedBand::default(),
+            band,
             links: Vec::new(),
             sparse: None,
             y: Vec::new(),
@@ -89,6 +117,26 @@ impl<'a> Discrete<'a> {
             dgdp: Vec::new(),
             cond_pattern: Vec::new(),
             rhs: Vec::new(),
+        }
+    }
+
+    /// Max-norm of the collocation, continuity and condition residuals at the current iterate
+    /// (uses the last factorization of the local blocks).
+    pub fn residual<S: OdeSystem, C: Conditions>(
+        &mut self,
+        prob: &Problem<S, C>,
+    ) -> Result<f64, BvpError> {
+        self.refresh(prob)
+    }
+
+    /// Give back the buffers for reuse.
+    pub fn into_spare(self) -> Spare {
+        Spare {
+            blocks: self.blocks,
+            band: self.band,
+            scratch: self.scratch,
+            z: self.z,
+            w: self.w,
         }
     }
 
@@ -489,17 +537,11 @@ impl<'a> Discrete<'a> {
             let norm = self.scaled_norm(&d, atol, rtol);
             if linear {
                 self.apply(&d, &dw, 1.0);
-                return Ok(NewtonReport {
-                    iterations: 1,
-                    residual: last_res,
-                });
+                return Ok(NewtonReport { iterations: 1 });
             }
             if norm <= target {
                 self.apply(&d, &dw, 1.0);
-                return Ok(NewtonReport {
-                    iterations: it,
-                    residual: last_res,
-                });
+                return Ok(NewtonReport { iterations: it });
             }
             let (z0, w0, p0) = (self.z.clone(), self.w.clone(), self.p.clone());
             lambda = (lambda * 4.0).min(1.0);
@@ -507,17 +549,13 @@ impl<'a> Discrete<'a> {
                 self.apply(&d, &dw, lambda);
                 let trial = self.refresh(prob).and_then(|_| self.correction());
                 let ok = match trial {
-                    Ok((dbar, _)) => {
+                    Ok((dbar, dwbar)) => {
                         let nbar = self.scaled_norm(&dbar, atol, rtol);
                         if nbar <= (1.0 - lambda / 4.0) * norm {
                             if lambda == 1.0 && nbar <= target {
-                                let (dbar, dwbar) = self.correction()?;
+                                // Converged: take the simplified correction too.
                                 self.apply(&dbar, &dwbar, 1.0);
-                                let residual = self.refresh(prob)?;
-                                return Ok(NewtonReport {
-                                    iterations: it,
-                                    residual,
-                                });
+                                return Ok(NewtonReport { iterations: it });
                             }
                             true
                         } else {

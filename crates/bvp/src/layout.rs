@@ -1,6 +1,9 @@
 //! Sizes and index maps shared by assembly, solution and error estimation, and the basis tables
 //! that depend only on `k` and the orders.
 
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
 use crate::basis::{taylor, Basis};
 
 /// Orders, offsets and the tabulated basis for one `k`.
@@ -15,6 +18,14 @@ pub(crate) struct Layout {
     pub mstar: usize,
     /// Unknown parameters.
     pub np: usize,
+    /// Basis tables for this `k` and the largest order, shared between solves.
+    pub t: Arc<Tables>,
+}
+
+/// The basis tabulated for one `k` up to one largest order; built once per `(k, max m)` and
+/// kept for the life of the process (a few kilobytes each).
+#[derive(Debug)]
+pub(crate) struct Tables {
     pub basis: Basis,
     /// `jt[q][r * k + s] = J_q(t_r, s)` for `q = 0..=max m`.
     pub jt: Vec<Vec<f64>>,
@@ -24,6 +35,62 @@ pub(crate) struct Layout {
     pub tt: Vec<Vec<f64>>,
     /// Tables at the points error estimation and mesh transfer use.
     pub samples: Vec<PointTable>,
+}
+
+impl Tables {
+    /// The shared tables for `k` points and orders up to `mmax`.
+    fn shared(k: usize, mmax: usize) -> Arc<Tables> {
+        static CACHE: OnceLock<Mutex<HashMap<(usize, usize), Arc<Tables>>>> = OnceLock::new();
+        let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+        let mut map = match cache.lock() {
+            Ok(m) => m,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        map.entry((k, mmax))
+            .or_insert_with(|| Arc::new(Tables::new(k, mmax)))
+            .clone()
+    }
+
+    fn new(k: usize, mmax: usize) -> Tables {
+        let basis = Basis::gauss(k);
+        let t = basis.points().to_vec();
+        let jt = (0..=mmax)
+            .map(|q| {
+                let mut v = vec![0.0; k * k];
+                for r in 0..k {
+                    for s in 0..k {
+                        v[r * k + s] = basis.integral(q, t[r], s);
+                    }
+                }
+                v
+            })
+            .collect();
+        let j1 = (0..=mmax)
+            .map(|q| (0..k).map(|s| basis.integral(q, 1.0, s)).collect())
+            .collect();
+        let tt = t
+            .iter()
+            .map(|&tr| (0..mmax).map(|p| taylor(tr, p)).collect())
+            .collect();
+        let samples = SAMPLE_POINTS
+            .iter()
+            .map(|&ts| PointTable {
+                t: ts,
+                taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
+                j: (0..=mmax)
+                    .flat_map(|q| (0..k).map(move |s| (q, s)))
+                    .map(|(q, s)| basis.integral(q, ts, s))
+                    .collect(),
+            })
+            .collect();
+        Tables {
+            basis,
+            jt,
+            j1,
+            tt,
+            samples,
+        }
+    }
 }
 
 /// The basis tabulated at one point `t` of the unit interval.
@@ -57,7 +124,6 @@ pub(crate) const SAMPLE_POINTS: [f64; 15] = [
 
 impl Layout {
     pub fn new(orders: &[usize], np: usize, k: usize) -> Self {
-        let basis = Basis::gauss(k);
         let mmax = *orders.iter().max().unwrap_or(&1);
         let mut offsets = Vec::with_capacity(orders.len());
         let mut acc = 0;
@@ -65,53 +131,23 @@ impl Layout {
             offsets.push(acc);
             acc += m;
         }
-        let t = basis.points().to_vec();
-        let jt = (0..=mmax)
-            .map(|q| {
-                let mut v = vec![0.0; k * k];
-                for r in 0..k {
-                    for s in 0..k {
-                        v[r * k + s] = basis.integral(q, t[r], s);
-                    }
-                }
-                v
-            })
-            .collect();
-        let j1 = (0..=mmax)
-            .map(|q| (0..k).map(|s| basis.integral(q, 1.0, s)).collect())
-            .collect();
-        let tt = t
-            .iter()
-            .map(|&tr| (0..mmax).map(|p| taylor(tr, p)).collect())
-            .collect();
-        let samples = SAMPLE_POINTS
-            .iter()
-            .map(|&ts| PointTable {
-                t: ts,
-                taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
-                j: (0..=mmax)
-                    .flat_map(|q| (0..k).map(move |s| (q, s)))
-                    .map(|(q, s)| basis.integral(q, ts, s))
-                    .collect(),
-            })
-            .collect();
         Self {
             orders: orders.to_vec(),
             offsets,
             n: orders.len(),
             mstar: acc,
             np,
-            basis,
-            jt,
-            j1,
-            tt,
-            samples,
+            t: Tables::shared(k, mmax),
         }
     }
 
     /// The table for sample point `t`, if `t` is one of [`SAMPLE_POINTS`].
     pub fn sample(&self, t: f64) -> Option<&PointTable> {
-        self.samples.iter().find(|s| s.t == t)
+        self.t.samples.iter().find(|s| s.t == t)
+    }
+
+    pub fn k(&self) -> usize {
+        self.t.basis.k()
     }
 
     /// [`state_at`](Self::state_at) from a table.
@@ -137,10 +173,6 @@ impl Layout {
         }
     }
 
-    pub fn k(&self) -> usize {
-        self.basis.k()
-    }
-
     /// Local unknowns per subinterval, `k n`.
     pub fn local(&self) -> usize {
         self.k() * self.n
@@ -162,7 +194,7 @@ impl Layout {
                 let q = m - j;
                 let mut acc = 0.0;
                 for s in 0..k {
-                    acc += w[s * self.n + i] * self.basis.integral(q, t, s);
+                    acc += w[s * self.n + i] * self.t.basis.integral(q, t, s);
                 }
                 out[off + j] = v + h.powi(q as i32) * acc;
             }
@@ -184,13 +216,13 @@ impl Layout {
             }
             let q = m - d;
             let acc: f64 = (0..k)
-                .map(|s| w[s * self.n + i] * self.basis.integral(q, t, s))
+                .map(|s| w[s * self.n + i] * self.t.basis.integral(q, t, s))
                 .sum();
             v + h.powi(q as i32) * acc
         } else {
             let e = d - m;
             let acc: f64 = (0..k)
-                .map(|s| w[s * self.n + i] * self.basis.lagrange_derivative(e, t, s))
+                .map(|s| w[s * self.n + i] * self.t.basis.lagrange_derivative(e, t, s))
                 .sum();
             acc / h.powi(e as i32)
         }

@@ -57,7 +57,9 @@ pub(crate) struct Scratch {
     rhs: Vec<f64>,
     lu_tmp: Vec<f64>,
     hp: Vec<f64>,
+    hf: Vec<f64>,
     e: Vec<f64>,
+    bphi: Vec<f64>,
 }
 
 /// Residual norms of one subinterval.
@@ -67,12 +69,17 @@ pub(crate) struct LocalResidual {
     pub continuity: f64,
 }
 
-fn fill_powers(hp: &mut Vec<f64>, h: f64, upto: usize) {
+/// `hp[p] = h^p` and `hf[p] = h^p / p!` for `p <= upto`.
+fn fill_powers(hp: &mut Vec<f64>, hf: &mut Vec<f64>, h: f64, upto: usize) {
     hp.clear();
+    hf.clear();
     let mut v = 1.0;
-    for _ in 0..=upto {
+    let mut f = 1.0;
+    for p in 0..=upto {
         hp.push(v);
+        hf.push(f);
         v *= h;
+        f *= h / (p + 1) as f64;
     }
 }
 
@@ -84,10 +91,10 @@ fn state_at_point(lay: &Layout, r: usize, hp: &[f64], zl: &[f64], w: &[f64], out
         for j in 0..m {
             let mut v = 0.0;
             for p in 0..(m - j) {
-                v += zl[off + j + p] * hp[p] * lay.tt[r][p];
+                v += zl[off + j + p] * hp[p] * lay.t.tt[r][p];
             }
             let q = m - j;
-            let jq = &lay.jt[q][r * k..(r + 1) * k];
+            let jq = &lay.t.jt[q][r * k..(r + 1) * k];
             let mut acc = 0.0;
             for s in 0..k {
                 acc += w[s * lay.n + i] * jq[s];
@@ -118,6 +125,7 @@ fn check_finite(
 fn continuity_residual(
     lay: &Layout,
     hp: &[f64],
+    hf: &[f64],
     zl: &[f64],
     zr: &[f64],
     w: &[f64],
@@ -131,12 +139,12 @@ fn continuity_residual(
         for j in 0..m {
             let mut v = zr[off + j];
             for p in 0..(m - j) {
-                v -= zl[off + j + p] * hp[p] * crate::basis::taylor(1.0, p);
+                v -= zl[off + j + p] * hf[p];
             }
             let q = m - j;
             let mut acc = 0.0;
             for s in 0..k {
-                acc += lay.j1[q][s] * w[s * lay.n + i];
+                acc += lay.t.j1[q][s] * w[s * lay.n + i];
             }
             e[off + j] = v - hp[q] * acc;
         }
@@ -152,7 +160,7 @@ fn apply_b(lay: &Layout, hp: &[f64], v: &[f64], stride: usize, col: usize, out: 
             let q = m - j;
             let mut acc = 0.0;
             for s in 0..k {
-                acc += lay.j1[q][s] * v[(s * lay.n + i) * stride + col];
+                acc += lay.t.j1[q][s] * v[(s * lay.n + i) * stride + col];
             }
             out[off + j] = hp[q] * acc;
         }
@@ -182,7 +190,7 @@ fn collocation_residual<S: OdeSystem>(
     sc.zr.resize(mstar, 0.0);
     sc.f.resize(n, 0.0);
     for r in 0..k {
-        let xr = iv.x + iv.h * lay.basis.points()[r];
+        let xr = iv.x + iv.h * lay.t.basis.points()[r];
         state_at_point(lay, r, &sc.hp, zl, w, &mut sc.zr);
         sys.rhs(xr, iv.region, &sc.zr, p, &mut sc.f);
         check_finite(&sc.f, xr, iv.region, "rhs")?;
@@ -218,7 +226,7 @@ fn collocation_residual<S: OdeSystem>(
                     }
                     let q = m - j;
                     let scale = d * sc.hp[q];
-                    let jq = &lay.jt[q][r * k..(r + 1) * k];
+                    let jq = &lay.t.jt[q][r * k..(r + 1) * k];
                     for s in 0..k {
                         wmat[row * kn + s * n + ip] -= scale * jq[s];
                     }
@@ -231,7 +239,7 @@ fn collocation_residual<S: OdeSystem>(
                 for jp in 0..m {
                     let mut v = 0.0;
                     for j in 0..=jp {
-                        v += dfi[off + j] * sc.hp[jp - j] * lay.tt[r][jp - j];
+                        v += dfi[off + j] * sc.hp[jp - j] * lay.t.tt[r][jp - j];
                     }
                     block[row * stride + off + jp] = -v;
                 }
@@ -262,7 +270,7 @@ pub(crate) fn linearize<S: OdeSystem>(
     let kn = k * n;
     let stride = mstar + np + 1;
     let mmax = *lay.orders.iter().max().unwrap_or(&1);
-    fill_powers(&mut sc.hp, iv.h, mmax);
+    fill_powers(&mut sc.hp, &mut sc.hf, iv.h, mmax);
     let mut wmat = std::mem::take(&mut sc.wmat);
     wmat.clear();
     wmat.resize(kn * kn, 0.0);
@@ -315,12 +323,11 @@ pub(crate) fn linearize<S: OdeSystem>(
         for j in 0..m {
             let row = off + j;
             for p_ in 0..(m - j) {
-                block.gamma[row * mstar + off + j + p_] +=
-                    sc.hp[p_] * crate::basis::taylor(1.0, p_);
+                block.gamma[row * mstar + off + j + p_] += sc.hf[p_];
             }
             let q = m - j;
             for s in 0..k {
-                let b = sc.hp[q] * lay.j1[q][s];
+                let b = sc.hp[q] * lay.t.j1[q][s];
                 let src = &block.xyphi[(s * n + i) * stride..(s * n + i + 1) * stride];
                 for c in 0..mstar {
                     block.gamma[row * mstar + c] -= b * src[c];
@@ -332,7 +339,7 @@ pub(crate) fn linearize<S: OdeSystem>(
             }
         }
     }
-    continuity_residual(lay, &sc.hp, zl, zr, w, &mut sc.e);
+    continuity_residual(lay, &sc.hp, &sc.hf, zl, zr, w, &mut sc.e);
     let mut emax: f64 = 0.0;
     for (c, &e) in block.crhs.iter_mut().zip(sc.e.iter()) {
         *c -= e;
@@ -363,7 +370,7 @@ pub(crate) fn refresh_residual<S: OdeSystem>(
     let kn = k * n;
     let stride = mstar + np + 1;
     let mmax = *lay.orders.iter().max().unwrap_or(&1);
-    fill_powers(&mut sc.hp, iv.h, mmax);
+    fill_powers(&mut sc.hp, &mut sc.hf, iv.h, mmax);
     let mut rhs = std::mem::take(&mut sc.rhs);
     rhs.clear();
     rhs.resize(kn, 0.0);
@@ -383,14 +390,17 @@ pub(crate) fn refresh_residual<S: OdeSystem>(
         block.xyphi[row * stride + stride - 1] = *v;
     }
     sc.rhs = rhs;
-    continuity_residual(lay, &sc.hp, zl, zr, w, &mut sc.e);
-    let mut bphi = vec![0.0; mstar];
+    continuity_residual(lay, &sc.hp, &sc.hf, zl, zr, w, &mut sc.e);
+    let mut bphi = std::mem::take(&mut sc.bphi);
+    bphi.clear();
+    bphi.resize(mstar, 0.0);
     apply_b(lay, &sc.hp, &block.xyphi, stride, stride - 1, &mut bphi);
     let mut emax: f64 = 0.0;
     for c in 0..mstar {
         block.crhs[c] = -sc.e[c] - bphi[c];
         emax = emax.max(sc.e[c].abs());
     }
+    sc.bphi = bphi;
     Ok(LocalResidual {
         collocation: fmax,
         continuity: emax,

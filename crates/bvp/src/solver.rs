@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use crate::conditions::Conditions;
 use crate::diagnostics::Diagnostics;
-use crate::discrete::Discrete;
+use crate::discrete::{Discrete, Spare};
 use crate::error::{BvpError, Singularity};
 use crate::estimate::{estimate, next_mesh};
 use crate::layout::Layout;
@@ -157,6 +157,7 @@ fn run<S: OdeSystem, C: Conditions>(
     let mut newton_total = 0;
     let mut best = (f64::INFINITY, 0usize);
     let mut source: Option<Solution> = None;
+    let (mut spare_coarse, mut spare_fine) = (Spare::default(), Spare::default());
     for pass in 1..=options.max_mesh_iterations {
         if !fixed && 2 * mesh.intervals() > options.max_intervals {
             return Err(BvpError::MeshLimit {
@@ -165,7 +166,13 @@ fn run<S: OdeSystem, C: Conditions>(
                 best_error: best.0,
             });
         }
-        let mut coarse = Discrete::new(&lay, mesh.clone(), params.clone(), options.linear_solver);
+        let mut coarse = Discrete::new(
+            &lay,
+            mesh.clone(),
+            params.clone(),
+            options.linear_solver,
+            std::mem::take(&mut spare_coarse),
+        );
         if !linear {
             let from = source.as_ref().or(start.previous);
             initialize(&mut coarse, sys, from, start.guess)?;
@@ -173,9 +180,14 @@ fn run<S: OdeSystem, C: Conditions>(
         let coarse_report =
             coarse.newton(problem, options.atol, options.rtol, options.max_newton)?;
         newton_total += coarse_report.iterations;
-        let coarse_residual = coarse_report.residual;
 
-        let mut fine = Discrete::new(&lay, mesh.halved(), coarse.p.clone(), options.linear_solver);
+        let mut fine = Discrete::new(
+            &lay,
+            mesh.halved(),
+            coarse.p.clone(),
+            options.linear_solver,
+            std::mem::take(&mut spare_fine),
+        );
         if !linear {
             interpolate_from(&mut fine, &coarse);
         }
@@ -194,6 +206,13 @@ fn run<S: OdeSystem, C: Conditions>(
             best = (est.max_ratio, fine.mesh.intervals());
         }
         if fixed || est.max_ratio <= 1.0 {
+            // The residual at the returned solution (Newton's last report is taken before its
+            // last step for a linear problem).
+            let residual = if fixed {
+                coarse.residual(problem)?
+            } else {
+                fine.residual(problem)?
+            };
             let cond = if fixed {
                 coarse.condition_estimate()
             } else {
@@ -228,11 +247,7 @@ fn run<S: OdeSystem, C: Conditions>(
                     .collect(),
                 scaled_error_estimate: est.max_ratio,
                 error_estimate: est.abs.clone(),
-                residual: if fixed {
-                    coarse_residual
-                } else {
-                    report.residual
-                },
+                residual,
                 newton_iterations: newton_total,
                 mesh_iterations: pass,
                 condition_estimate: cond,
@@ -251,6 +266,8 @@ fn run<S: OdeSystem, C: Conditions>(
             ));
         }
         mesh = next;
+        spare_coarse = coarse.into_spare();
+        spare_fine = fine.into_spare();
     }
     Err(BvpError::MeshLimit {
         max_intervals: options.max_intervals,
@@ -304,7 +321,7 @@ fn initialize<S: OdeSystem>(
             d.z[idx..idx + mstar].copy_from_slice(&state);
         }
     }
-    let points = lay.basis.points().to_vec();
+    let points = lay.t.basis.points().to_vec();
     for q in 0..d.intervals.len() {
         let iv = d.intervals[q];
         for (s, &t) in points.iter().enumerate().take(k) {
@@ -334,7 +351,7 @@ fn interpolate_from(fine: &mut Discrete<'_>, coarse: &Discrete<'_>) {
     let lay = coarse.lay;
     let (mstar, n, kn) = (lay.mstar, lay.n, lay.local());
     let mut state = vec![0.0; mstar];
-    let points = lay.basis.points().to_vec();
+    let points = lay.t.basis.points().to_vec();
     for (q, iv) in coarse.intervals.iter().enumerate() {
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
