@@ -37,10 +37,13 @@ pub(crate) struct Tables {
     pub samples: Vec<PointTable>,
 }
 
+/// Tables by `(k, max order)`.
+type TableCache = HashMap<(usize, usize), Arc<Tables>>;
+
 impl Tables {
     /// The shared tables for `k` points and orders up to `mmax`.
     fn shared(k: usize, mmax: usize) -> Arc<Tables> {
-        static CACHE: OnceLock<Mutex<HashMap<(usize, usize), Arc<Tables>>>> = OnceLock::new();
+        static CACHE: OnceLock<Mutex<TableCache>> = OnceLock::new();
         let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
         let mut map = match cache.lock() {
             Ok(m) => m,
