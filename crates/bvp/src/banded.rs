@@ -10,7 +10,7 @@
 //!
 //! Elimination runs over the band columns in order, choosing each pivot by partial pivoting among
 //! the rows that have reached that column; the remaining `nb` rows then form a dense Schur
-//! complement in the border columns. `benches/linear_solvers.rs` compares this with faer's
+//! complement in the border columns. `benches/half_ring.rs` (group `linear_solver`) compares this with faer's
 //! general sparse LU on the same systems: on these narrow-banded systems it is several times
 //! faster, which is why it is the default.
 
