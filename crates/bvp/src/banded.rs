@@ -37,6 +37,8 @@ pub(crate) struct BorderedBand {
     schur_mat: Vec<f64>,
     scratch: Vec<f64>,
     norm1: f64,
+    prow: Vec<f64>,
+    pborder: Vec<f64>,
 }
 
 /// Elimination found no usable pivot at this column.
@@ -158,8 +160,13 @@ impl BorderedBand {
             }
             let p = self.active.swap_remove(at);
             self.pivot_row.push(p);
-            let pv = self.value(p, j);
             let (ps, pe) = (self.start[p], self.end[p]);
+            let pv = self.band[p * w + j - ps];
+            // The pivot row from column j on, and its border part, copied once per column.
+            self.prow.clear();
+            self.prow.extend_from_slice(&self.band[p * w + j - ps..p * w + pe - ps]);
+            self.pborder.clear();
+            self.pborder.extend_from_slice(&self.border[p * nb..(p + 1) * nb]);
             for a in 0..self.active.len() {
                 let r = self.active[a];
                 let v = self.value(r, j);
@@ -172,18 +179,19 @@ impl BorderedBand {
                     self.rebase(r, j + 1);
                 }
                 let rs = self.start[r];
-                // row r -= l * row p over columns j..pe
-                for c in j.max(rs)..pe {
-                    let pvc = self.band[p * w + c - ps];
-                    self.band[r * w + c - rs] -= l * pvc;
+                // row r -= l * row p over columns j..pe (row r starts at or before j, or at j + 1
+                // after a rebase, in which case column j is skipped).
+                let (from, skip) = if j >= rs { (j - rs, 0) } else { (0, rs - j) };
+                let row = &mut self.band[r * w + from..r * w + from + (pe - j - skip)];
+                for (x, &y) in row.iter_mut().zip(&self.prow[skip..]) {
+                    *x -= l * y;
                 }
                 if j >= rs {
                     self.band[r * w + j - rs] = 0.0;
                 }
                 self.end[r] = self.end[r].max(pe);
-                for b in 0..nb {
-                    let pb = self.border[p * nb + b];
-                    self.border[r * nb + b] -= l * pb;
+                for (x, &y) in self.border[r * nb..(r + 1) * nb].iter_mut().zip(&self.pborder) {
+                    *x -= l * y;
                 }
             }
             self.elim_ptr.push(self.elim.len());

@@ -9,7 +9,10 @@
 pub struct SmallLu {
     n: usize,
     lu: Vec<f64>,
+    /// `perm[r]`: original row now at position `r`.
     perm: Vec<usize>,
+    /// `swaps[c]`: row exchanged with row `c` at elimination step `c` (LAPACK's `ipiv`).
+    swaps: Vec<usize>,
 }
 
 /// The pivot at `index` was zero or not finite.
@@ -27,6 +30,7 @@ impl SmallLu {
         self.lu.extend_from_slice(&a[..n * n]);
         self.perm.clear();
         self.perm.extend(0..n);
+        self.swaps.clear();
         let lu = &mut self.lu;
         for col in 0..n {
             let mut piv = col;
@@ -41,6 +45,7 @@ impl SmallLu {
             if best == 0.0 || !best.is_finite() {
                 return Err(ZeroPivot { index: col });
             }
+            self.swaps.push(piv);
             if piv != col {
                 for c in 0..n {
                     lu.swap(col * n + c, piv * n + c);
@@ -48,12 +53,14 @@ impl SmallLu {
                 self.perm.swap(col, piv);
             }
             let inv = 1.0 / lu[col * n + col];
-            for r in col + 1..n {
-                let f = lu[r * n + col] * inv;
-                lu[r * n + col] = f;
+            let (top, rest) = lu.split_at_mut((col + 1) * n);
+            let pivot_row = &top[col * n + col + 1..col * n + n];
+            for row in rest.chunks_exact_mut(n) {
+                let f = row[col] * inv;
+                row[col] = f;
                 if f != 0.0 {
-                    for c in col + 1..n {
-                        lu[r * n + c] -= f * lu[col * n + c];
+                    for (a, &b) in row[col + 1..].iter_mut().zip(pivot_row) {
+                        *a -= f * b;
                     }
                 }
             }
@@ -62,39 +69,45 @@ impl SmallLu {
     }
 
     /// Solve `A X = B` in place for the row-major `n x ncols` block `b`.
-    pub fn solve_in_place(&self, b: &mut [f64], ncols: usize, scratch: &mut Vec<f64>) {
+    pub fn solve_in_place(&self, b: &mut [f64], ncols: usize, _scratch: &mut Vec<f64>) {
         let n = self.n;
-        scratch.clear();
-        scratch.resize(n * ncols, 0.0);
-        for (r, &p) in self.perm.iter().enumerate() {
-            scratch[r * ncols..(r + 1) * ncols].copy_from_slice(&b[p * ncols..(p + 1) * ncols]);
+        let b = &mut b[..n * ncols];
+        for (c, &p) in self.swaps.iter().enumerate() {
+            if p != c {
+                for j in 0..ncols {
+                    b.swap(c * ncols + j, p * ncols + j);
+                }
+            }
         }
         let lu = &self.lu;
-        for r in 0..n {
-            for c in 0..r {
-                let f = lu[r * n + c];
+        // Forward: row r -= L[r][c] row c, c < r.
+        for r in 1..n {
+            let (done, cur) = b.split_at_mut(r * ncols);
+            let cur = &mut cur[..ncols];
+            for (c, &f) in lu[r * n..r * n + r].iter().enumerate() {
                 if f != 0.0 {
-                    for j in 0..ncols {
-                        scratch[r * ncols + j] -= f * scratch[c * ncols + j];
+                    for (a, &v) in cur.iter_mut().zip(&done[c * ncols..(c + 1) * ncols]) {
+                        *a -= f * v;
                     }
                 }
             }
         }
+        // Backward.
         for r in (0..n).rev() {
-            for c in r + 1..n {
-                let f = lu[r * n + c];
+            let (cur, later) = b.split_at_mut((r + 1) * ncols);
+            let cur = &mut cur[r * ncols..];
+            for (c, &f) in lu[r * n + r + 1..(r + 1) * n].iter().enumerate() {
                 if f != 0.0 {
-                    for j in 0..ncols {
-                        scratch[r * ncols + j] -= f * scratch[c * ncols + j];
+                    for (a, &v) in cur.iter_mut().zip(&later[c * ncols..(c + 1) * ncols]) {
+                        *a -= f * v;
                     }
                 }
             }
             let inv = 1.0 / lu[r * n + r];
-            for j in 0..ncols {
-                scratch[r * ncols + j] *= inv;
+            for a in cur.iter_mut() {
+                *a *= inv;
             }
         }
-        b[..n * ncols].copy_from_slice(&scratch[..n * ncols]);
     }
 }
 

@@ -86,19 +86,25 @@ fn fill_powers(hp: &mut Vec<f64>, hf: &mut Vec<f64>, h: f64, upto: usize) {
 /// State at collocation point `r` from the tables.
 fn state_at_point(lay: &Layout, r: usize, hp: &[f64], zl: &[f64], w: &[f64], out: &mut [f64]) {
     let k = lay.k();
+    let n = lay.n;
+    let t = &lay.t;
+    let ttr = &t.tt[r];
     for (i, &m) in lay.orders.iter().enumerate() {
         let off = lay.offsets[i];
+        let zi = &zl[off..off + m];
         for j in 0..m {
+            // sum_p z_{j+p} (h t_r)^p / p!
             let mut v = 0.0;
-            for p in 0..(m - j) {
-                v += zl[off + j + p] * hp[p] * lay.t.tt[r][p];
+            for (p, &zv) in zi[j..].iter().enumerate() {
+                v += zv * hp[p] * ttr[p];
             }
             let q = m - j;
-            let jq = &lay.t.jt[q][r * k..(r + 1) * k];
-            let mut acc = 0.0;
-            for s in 0..k {
-                acc += w[s * lay.n + i] * jq[s];
-            }
+            let jq = &t.jt[q][r * k..(r + 1) * k];
+            let acc: f64 = if n == 1 {
+                w[..k].iter().zip(jq).map(|(a, b)| a * b).sum()
+            } else {
+                jq.iter().enumerate().map(|(s, b)| w[s * n + i] * b).sum()
+            };
             out[off + j] = v + hp[q] * acc;
         }
     }
