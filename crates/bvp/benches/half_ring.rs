@@ -25,18 +25,36 @@ struct Case {
 }
 
 fn reference() -> Case {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/reference/dodge-public-cases.json");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/reference/dodge-public-cases.json"
+    );
     let text = std::fs::read_to_string(path).expect("reference file");
     let v: serde_json::Value = serde_json::from_str(&text).expect("reference JSON");
     let c = &v["cases"][0];
-    let num = |x: &serde_json::Value| x.as_str().expect("string number").parse::<f64>().expect("number");
+    let num = |x: &serde_json::Value| {
+        x.as_str()
+            .expect("string number")
+            .parse::<f64>()
+            .expect("number")
+    };
     Case {
         alpha2: num(&c["alpha2"]),
         wbar2: num(&c["wbar2"]),
         kbar: num(&c["kbar"]),
         pstar: num(&c["pstar"]),
-        theta: c["theta"].as_array().expect("theta").iter().map(num).collect(),
-        z: c["z_complete_ring"].as_array().expect("z").iter().map(num).collect(),
+        theta: c["theta"]
+            .as_array()
+            .expect("theta")
+            .iter()
+            .map(num)
+            .collect(),
+        z: c["z_complete_ring"]
+            .as_array()
+            .expect("z")
+            .iter()
+            .map(num)
+            .collect(),
     }
 }
 
@@ -61,7 +79,17 @@ fn coef(c: &Case) -> Coef {
     let a3 = (1.0 - 2.0 * w) / al;
     let a4 = w / al;
     let a5 = (w - 1.0) / al;
-    Coef { a1, a2, a3, a4, a5, h1: a1 - a4 / a5, h2: a2 - a4 * a1 / a5 + a3 * a3 / a5, h3: a4 * a2 / a5, h4: a4 * a4 / a5 }
+    Coef {
+        a1,
+        a2,
+        a3,
+        a4,
+        a5,
+        h1: a1 - a4 / a5,
+        h2: a2 - a4 * a1 / a5 + a3 * a3 / a5,
+        h3: a4 * a2 / a5,
+        h4: a4 * a4 / a5,
+    }
 }
 
 /// Eq. 6: `z^VI = -H1 z^IV - H2 z'' + H3 z - H4`.
@@ -78,7 +106,15 @@ impl OdeSystem for Sixth {
         let c = &self.0;
         f[0] = -c.h1 * z[4] - c.h2 * z[2] + c.h3 * z[0] - c.h4;
     }
-    fn jacobian(&self, _x: f64, _r: usize, _z: &[f64], _p: &[f64], d: &mut [f64], _dp: &mut [f64]) -> bool {
+    fn jacobian(
+        &self,
+        _x: f64,
+        _r: usize,
+        _z: &[f64],
+        _p: &[f64],
+        d: &mut [f64],
+        _dp: &mut [f64],
+    ) -> bool {
         let c = &self.0;
         d[0] = c.h3;
         d[2] = -c.h2;
@@ -103,7 +139,15 @@ impl OdeSystem for Coupled {
         f[0] = -c.a1 * z[2] - c.a2 * z[0] - c.a3 * z[5] + c.a4;
         f[1] = (c.a4 * z[4] + c.a3 * z[1]) / c.a5;
     }
-    fn jacobian(&self, _x: f64, _r: usize, _z: &[f64], _p: &[f64], d: &mut [f64], _dp: &mut [f64]) -> bool {
+    fn jacobian(
+        &self,
+        _x: f64,
+        _r: usize,
+        _z: &[f64],
+        _p: &[f64],
+        d: &mut [f64],
+        _dp: &mut [f64],
+    ) -> bool {
         let c = &self.0;
         d[2] = -c.a1;
         d[0] = -c.a2;
@@ -129,7 +173,12 @@ fn sixth_problem(c: &Case) -> Problem<Sixth, LinearConditions> {
         .row(term(b, 0, 1), 0.0)
         .row(term(b, 0, 3), 0.0)
         .row(term(b, 0, 5), 0.0);
-    Problem::new(Sixth(k), bc, Domain::interval(0.0, std::f64::consts::PI).expect("domain")).expect("problem")
+    Problem::new(
+        Sixth(k),
+        bc,
+        Domain::interval(0.0, std::f64::consts::PI).expect("domain"),
+    )
+    .expect("problem")
 }
 
 /// The symmetric half of the coupled complete ring: z even, psi odd:
@@ -143,18 +192,33 @@ fn coupled_problem(c: &Case) -> Problem<Coupled, LinearConditions> {
         .row(term(b, 0, 1), 0.0)
         .row(term(b, 0, 3), 0.0)
         .row(term(b, 1, 0), 0.0);
-    Problem::new(Coupled(coef(c)), bc, Domain::interval(0.0, std::f64::consts::PI).expect("domain")).expect("problem")
+    Problem::new(
+        Coupled(coef(c)),
+        bc,
+        Domain::interval(0.0, std::f64::consts::PI).expect("domain"),
+    )
+    .expect("problem")
 }
 
 /// Options for a target tolerance: the error of `z` is controlled, relative `tol`, absolute
 /// `tol * |P*| * 1e-3` (z is of order 1e-3 |P*| for this model).
 fn options(k: usize, tol: f64, pstar: f64) -> SolverOptions {
-    SolverOptions { k, rtol: tol, atol: tol * pstar.abs() * 1e-3, ..Default::default() }.controlling(vec![(0, 0)])
+    SolverOptions {
+        k,
+        rtol: tol,
+        atol: tol * pstar.abs() * 1e-3,
+        ..Default::default()
+    }
+    .controlling(vec![(0, 0)])
 }
 
 fn max_error(sol: &Solution, c: &Case) -> f64 {
     let scale = c.z.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    c.theta.iter().zip(&c.z).map(|(&t, &z)| (sol.value(t, 0, 0).expect("in domain") - z).abs() / scale).fold(0.0, f64::max)
+    c.theta
+        .iter()
+        .zip(&c.z)
+        .map(|(&t, &z)| (sol.value(t, 0, 0).expect("in domain") - z).abs() / scale)
+        .fold(0.0, f64::max)
 }
 
 fn work_precision(cr: &mut Criterion) {
@@ -162,16 +226,33 @@ fn work_precision(cr: &mut Criterion) {
     let sixth = sixth_problem(&case);
     let coupled = coupled_problem(&case);
     let mut group = cr.benchmark_group("half_ring");
-    group.sample_size(20).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_millis(900));
+    group
+        .sample_size(20)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(900));
     for k in 3..=7 {
         for tol in [1e-6, 1e-8, 1e-10] {
             let opts = options(k, tol, case.pstar);
             let s = solve(&sixth, &opts).expect("eq6 solve");
-            println!("work-precision eq6 k={k} tol={tol:e} intervals={} max_error={:.2e}", s.diagnostics().intervals, max_error(&s, &case));
-            group.bench_with_input(BenchmarkId::new(format!("eq6_k{k}"), tol), &opts, |b, o| b.iter(|| solve(&sixth, o).expect("solve")));
+            println!(
+                "work-precision eq6 k={k} tol={tol:e} intervals={} max_error={:.2e}",
+                s.diagnostics().intervals,
+                max_error(&s, &case)
+            );
+            group.bench_with_input(BenchmarkId::new(format!("eq6_k{k}"), tol), &opts, |b, o| {
+                b.iter(|| solve(&sixth, o).expect("solve"))
+            });
             let s = solve(&coupled, &opts).expect("coupled solve");
-            println!("work-precision coupled k={k} tol={tol:e} intervals={} max_error={:.2e}", s.diagnostics().intervals, max_error(&s, &case));
-            group.bench_with_input(BenchmarkId::new(format!("coupled_k{k}"), tol), &opts, |b, o| b.iter(|| solve(&coupled, o).expect("solve")));
+            println!(
+                "work-precision coupled k={k} tol={tol:e} intervals={} max_error={:.2e}",
+                s.diagnostics().intervals,
+                max_error(&s, &case)
+            );
+            group.bench_with_input(
+                BenchmarkId::new(format!("coupled_k{k}"), tol),
+                &opts,
+                |b, o| b.iter(|| solve(&coupled, o).expect("solve")),
+            );
         }
     }
     group.finish();
@@ -183,10 +264,18 @@ fn linear_solvers(cr: &mut Criterion) {
     let case = reference();
     let sixth = sixth_problem(&case);
     let mut group = cr.benchmark_group("linear_solver");
-    group.sample_size(20).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_millis(900));
+    group
+        .sample_size(20)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(900));
     for solver in [LinearSolver::Banded, LinearSolver::SparseLu] {
-        let opts = SolverOptions { linear_solver: solver, ..options(6, 1e-10, case.pstar) };
-        group.bench_function(format!("eq6_k6_{solver:?}"), |b| b.iter(|| solve(&sixth, &opts).expect("solve")));
+        let opts = SolverOptions {
+            linear_solver: solver,
+            ..options(6, 1e-10, case.pstar)
+        };
+        group.bench_function(format!("eq6_k6_{solver:?}"), |b| {
+            b.iter(|| solve(&sixth, &opts).expect("solve"))
+        });
     }
     group.finish();
 }

@@ -27,7 +27,10 @@ fn matrix(n: usize) -> Vec<f64> {
 
 fn bench(cr: &mut Criterion) {
     let mut group = cr.benchmark_group("local_lu");
-    group.sample_size(30).warm_up_time(Duration::from_millis(200)).measurement_time(Duration::from_millis(700));
+    group
+        .sample_size(30)
+        .warm_up_time(Duration::from_millis(200))
+        .measurement_time(Duration::from_millis(700));
     for (n, nrhs) in [(6usize, 7usize), (12, 7)] {
         let a = matrix(n);
         let b: Vec<f64> = (0..n * nrhs).map(|i| 1.0 + i as f64).collect();

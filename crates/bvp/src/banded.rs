@@ -164,9 +164,11 @@ impl BorderedBand {
             let pv = self.band[p * w + j - ps];
             // The pivot row from column j on, and its border part, copied once per column.
             self.prow.clear();
-            self.prow.extend_from_slice(&self.band[p * w + j - ps..p * w + pe - ps]);
+            self.prow
+                .extend_from_slice(&self.band[p * w + j - ps..p * w + pe - ps]);
             self.pborder.clear();
-            self.pborder.extend_from_slice(&self.border[p * nb..(p + 1) * nb]);
+            self.pborder
+                .extend_from_slice(&self.border[p * nb..(p + 1) * nb]);
             for a in 0..self.active.len() {
                 let r = self.active[a];
                 let v = self.value(r, j);
@@ -190,7 +192,10 @@ impl BorderedBand {
                     self.band[r * w + j - rs] = 0.0;
                 }
                 self.end[r] = self.end[r].max(pe);
-                for (x, &y) in self.border[r * nb..(r + 1) * nb].iter_mut().zip(&self.pborder) {
+                for (x, &y) in self.border[r * nb..(r + 1) * nb]
+                    .iter_mut()
+                    .zip(&self.pborder)
+                {
                     *x -= l * y;
                 }
             }

@@ -11,7 +11,9 @@ use crate::conditions::{Conditions, EndValues};
 use crate::error::BvpError;
 use crate::jacobian::conditions_jacobian;
 use crate::layout::Layout;
-use crate::local::{linearize, recover_local, refresh_residual, Interval, LocalBlock, Scratch};
+use crate::local::{
+    linearize, recover_local, refresh_residual, residual_norms, Interval, LocalBlock, Scratch,
+};
 use crate::mesh::Mesh;
 use crate::options::LinearSolver;
 use crate::problem::{OdeSystem, Problem};

@@ -413,6 +413,39 @@ pub(crate) fn refresh_residual<S: OdeSystem>(
     })
 }
 
+/// Max-norms of the collocation residual `F` and the continuity residual `E` at an iterate,
+/// without touching the factorization.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn residual_norms<S: OdeSystem>(
+    sys: &S,
+    lay: &Layout,
+    iv: &Interval,
+    zl: &[f64],
+    zr: &[f64],
+    w: &[f64],
+    p: &[f64],
+    sc: &mut Scratch,
+) -> Result<LocalResidual, BvpError> {
+    let kn = lay.local();
+    let mmax = *lay.orders.iter().max().unwrap_or(&1);
+    fill_powers(&mut sc.hp, &mut sc.hf, iv.h, mmax);
+    let mut rhs = std::mem::take(&mut sc.rhs);
+    rhs.clear();
+    rhs.resize(kn, 0.0);
+    let mut dummy = Vec::new();
+    let fmax = collocation_residual(
+        sys, lay, iv, zl, w, p, sc, 1, 0, false, &mut rhs, &mut dummy,
+    );
+    sc.rhs = rhs;
+    let fmax = fmax?;
+    continuity_residual(lay, &sc.hp, &sc.hf, zl, zr, w, &mut sc.e);
+    let emax = sc.e.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    Ok(LocalResidual {
+        collocation: fmax,
+        continuity: emax,
+    })
+}
+
 /// Recover `dw = -phi - X dz_l - Y dp` after the global solve.
 pub(crate) fn recover_local(
     lay: &Layout,
