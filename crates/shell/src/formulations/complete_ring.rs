@@ -7,11 +7,15 @@ use bvp::{Endpoint, LinearConditions, OdeSystem, Term};
 /// Eq. 6, `z^VI + H1 z^IV + H2 z'' - H3 z = -H4`, as a `bvp` system: one component of order 6,
 /// `z^VI = -H1 z^IV - H2 z'' + H3 z - H4`, linear, with its exact Jacobian.
 ///
+/// The independent variable is the stretched angle `x = L theta1` ([`Eq6::with_scale`]), so the
+/// state is `(z, z_x, ..., z_x^(5))` with `z_x^(j) = z^(j) / L^j` and the coefficients become
+/// `H1/L^2, H2/L^4, H3/L^6, H4/L^6`. [`eq6_scale`] chooses `L`; `L = 1` is Eq. 6 as printed.
+///
 /// ```
 /// use bvp::OdeSystem;
 /// use shell::{formulations::Eq6, Coefficients, Groups};
 /// let c = Coefficients::new(&Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0)?);
-/// let eq6 = Eq6::new(&c);
+/// let eq6 = Eq6::with_scale(&c, 1.0);
 /// // The particular solution z_p = H4/H3 (Eq. 8) makes the right-hand side vanish.
 /// let mut f = [1.0];
 /// eq6.rhs(0.5, 0, &[c.z_particular(), 0.0, 0.0, 0.0, 0.0, 0.0], &[], &mut f);
@@ -27,15 +31,32 @@ pub struct Eq6 {
 }
 
 impl Eq6 {
-    /// Eq. 6 with the coefficients `H1..H4` of `c` (Eq. 7).
-    pub fn new(c: &Coefficients) -> Self {
+    /// Eq. 6 with the coefficients `H1..H4` of `c` (Eq. 7) in the stretched angle
+    /// `x = scale * theta1`.
+    pub fn with_scale(c: &Coefficients, scale: f64) -> Self {
+        let l2 = scale * scale;
+        let l4 = l2 * l2;
+        let l6 = l4 * l2;
         Self {
-            h1: c.h1,
-            h2: c.h2,
-            h3: c.h3,
-            h4: c.h4,
+            h1: c.h1 / l2,
+            h2: c.h2 / l4,
+            h3: c.h3 / l6,
+            h4: c.h4 / l6,
         }
     }
+}
+
+/// The stretch `L = max(1, |A2|^(1/4) / 4)` of the angle for the Eq. 6 routes.
+///
+/// The near-field wavenumbers of Eq. 6 are of order `|A2|^(1/4)` (13.5 for the paper's model,
+/// above 20 for stiff foundations), so in `theta1` the state `(z, .., z^V)` spans five or six
+/// orders of magnitude and rounding in the collocation system, relative to `z^V`, reaches
+/// `1e-10` of `z` on two regions with periodic conditions. In `x = L theta1` the derivatives are
+/// balanced (the collocation answer agrees with the closed form to about `1e-12` over random
+/// rings), while `L` stays small enough that the long wave `cos(b1 theta1)` is not stretched
+/// into an ill-conditioned, nearly constant mode.
+pub fn eq6_scale(c: &Coefficients) -> f64 {
+    (c.a2.abs().powf(0.25) / 4.0).max(1.0)
 }
 
 impl OdeSystem for Eq6 {
@@ -112,29 +133,31 @@ pub(crate) fn collect(rows: impl IntoIterator<Item = (Vec<Term>, f64)>) -> Linea
 /// ```
 ///
 /// (13a-d are the first four), and periodicity `z^(k)(pi) = z^(k)(-pi)`, `k = 0..5` (13e-f are
-/// `k = 0, 1`).
-pub fn two_region_conditions(c: &Coefficients) -> LinearConditions {
+/// `k = 0, 1`). In the stretched angle `x = scale * theta1` the jumps of `z_x^(k)` are those of
+/// `z^(k)` divided by `scale^k`.
+pub fn two_region_conditions(c: &Coefficients, scale: f64) -> LinearConditions {
     let p = c.pstar;
     let jumps = [0.0, 0.0, 0.0, 2.0 * p, 0.0, -2.0 * c.a1 * p];
     collect(
         jumps
             .iter()
             .enumerate()
-            .map(|(k, &v)| jump(0, k, v))
+            .map(|(k, &v)| jump(0, k, v / scale.powi(k as i32)))
             .chain((0..6).map(|k| periodic(0, k))),
     )
 }
 
 /// The six conditions of the even half ring `[0, pi]` for Eq. 6 (MATH.md section 5):
 /// `z'(0+) = 0, z'''(0+) = P*, z^V(0+) = -A1 P*` (half of each jump, `z` being even) and
-/// `z'(pi) = z'''(pi) = z^V(pi) = 0` (odd derivatives of an even periodic function).
-pub fn half_ring_conditions(c: &Coefficients) -> LinearConditions {
+/// `z'(pi) = z'''(pi) = z^V(pi) = 0` (odd derivatives of an even periodic function), in the
+/// stretched angle `x = scale * theta1` (on `[0, scale * pi]`).
+pub fn half_ring_conditions(c: &Coefficients, scale: f64) -> LinearConditions {
     let p = c.pstar;
     let (s, e) = (Endpoint::start(0), Endpoint::end(0));
     collect([
         fixed(s, 0, 1, 0.0),
-        fixed(s, 0, 3, p),
-        fixed(s, 0, 5, -c.a1 * p),
+        fixed(s, 0, 3, p / scale.powi(3)),
+        fixed(s, 0, 5, -c.a1 * p / scale.powi(5)),
         fixed(e, 0, 1, 0.0),
         fixed(e, 0, 3, 0.0),
         fixed(e, 0, 5, 0.0),

@@ -29,29 +29,38 @@ use num_complex::Complex64;
 /// with all six jumps fixed, `y(0+) - y(0-)` would be known and the long-wave condition could
 /// not hold. Each complex condition on a conjugate pair is its real and imaginary part, two real
 /// rows; rows are scaled to unit largest coefficient.
-pub fn conditions(c: &Coefficients, modes: &Modes) -> LinearConditions {
-    build(c, modes, Endpoint::end(1), Endpoint::start(0))
+///
+/// `scale` is the stretch `L` of the angle ([`super::Eq6::with_scale`]): in `x = L theta1` the
+/// jump of `z_x'''` is `2 P* / L^3` and the modal rows act on `z^(r) = L^r z_x^(r)`.
+pub fn conditions(c: &Coefficients, modes: &Modes, scale: f64) -> LinearConditions {
+    build(c, modes, scale, Endpoint::end(1), Endpoint::start(0))
 }
 
 /// The Dodge closure with the growing modes' conditions at the load (`0+` and `0-`), literally
 /// as MATH.md section 5 states it. Mathematically the same problem as [`conditions`], but
 /// ill-conditioned (condition number of order `e^{2 a2 pi}`); kept to document that choice.
-pub fn conditions_at_load(c: &Coefficients, modes: &Modes) -> LinearConditions {
-    build(c, modes, Endpoint::start(1), Endpoint::end(0))
+pub fn conditions_at_load(c: &Coefficients, modes: &Modes, scale: f64) -> LinearConditions {
+    build(c, modes, scale, Endpoint::start(1), Endpoint::end(0))
 }
 
-fn build(c: &Coefficients, modes: &Modes, right: Endpoint, left: Endpoint) -> LinearConditions {
+fn build(
+    c: &Coefficients,
+    modes: &Modes,
+    scale: f64,
+    right: Endpoint,
+    left: Endpoint,
+) -> LinearConditions {
     let p = c.pstar;
     let zp = c.z_particular();
     let mut bc = collect(
         (0..4)
-            .map(|k| jump(0, k, if k == 3 { 2.0 * p } else { 0.0 }))
+            .map(|k| jump(0, k, if k == 3 { 2.0 * p / scale.powi(3) } else { 0.0 }))
             .chain((0..2).map(|k| periodic(0, k))),
     );
     // c_j = 0 on a2 +- i b2 right of the load, on -a2 +- i b2 left of it.
     for (row, at) in [(modes.row_growing(), right), (modes.row_decaying(), left)] {
         for part in [Part::Re, Part::Im] {
-            let (terms, offset) = modal_terms(row, part, &[(at, 1.0)]);
+            let (terms, offset) = modal_terms(row, part, scale, &[(at, 1.0)]);
             // sum_r w_r (y_r - y_p,r) = 0 with y_p = (z_p, 0, ..): sum_r w_r y_r = w_0 z_p.
             bc = bc.row(terms, offset * zp);
         }
@@ -61,6 +70,7 @@ fn build(c: &Coefficients, modes: &Modes, right: Endpoint, left: Endpoint) -> Li
         let (terms, _) = modal_terms(
             modes.row_long_wave(),
             part,
+            scale,
             &[(Endpoint::start(1), 1.0), (Endpoint::end(0), -1.0)],
         );
         bc = bc.row(terms, 0.0);
@@ -74,23 +84,32 @@ enum Part {
     Im,
 }
 
-/// The terms `sum_(at, sign) sign * sum_r part(w_r) z^(r)(at)`, scaled so that the largest
-/// coefficient is 1, and the scaled `part(w_0)`.
-fn modal_terms(row: &[Complex64; 6], part: Part, at: &[(Endpoint, f64)]) -> (Vec<Term>, f64) {
-    let pick = |w: &Complex64| match part {
-        Part::Re => w.re,
-        Part::Im => w.im,
+/// The terms `sum_(at, sign) sign * sum_r part(w_r) L^r z_x^(r)(at)` (that is,
+/// `part(w_r) z^(r)`), scaled so that the largest coefficient is 1, and the scaled `part(w_0)`.
+fn modal_terms(
+    row: &[Complex64; 6],
+    part: Part,
+    stretch: f64,
+    at: &[(Endpoint, f64)],
+) -> (Vec<Term>, f64) {
+    let coefficient = |r: usize| {
+        let w = row[r];
+        let v = match part {
+            Part::Re => w.re,
+            Part::Im => w.im,
+        };
+        v * stretch.powi(r as i32)
     };
-    let scale = row.iter().map(|w| pick(w).abs()).fold(0.0, f64::max);
-    let scale = if scale > 0.0 { scale } else { 1.0 };
+    let norm = (0..6).map(|r| coefficient(r).abs()).fold(0.0, f64::max);
+    let norm = if norm > 0.0 { norm } else { 1.0 };
     let mut terms = Vec::with_capacity(6 * at.len());
     for &(end, sign) in at {
-        for (r, w) in row.iter().enumerate() {
-            let v = pick(w) / scale;
+        for r in 0..6 {
+            let v = coefficient(r) / norm;
             if v != 0.0 {
                 terms.push(Term::new(end, 0, r, sign * v));
             }
         }
     }
-    (terms, pick(&row[0]) / scale)
+    (terms, coefficient(0) / norm)
 }

@@ -59,6 +59,25 @@ pub enum FormulationError {
         /// `D(n) / A2` at that wavenumber.
         relative_modal_stiffness: f64,
     },
+    /// The solver failed (its error estimate did not come down, or Newton diverged) at a speed
+    /// where the complete ring is within `1e-4` (relative to `A2`) of a modal resonance
+    /// `D(n) = 0` (MATH.md section 6): the answer is dominated by rounding there.
+    #[error(
+        "{route}: the ring is at a modal resonance (D({nearest_mode})/A2 = \
+         {relative_modal_stiffness:e}); the boundary-value problem is numerically singular \
+         ({source})"
+    )]
+    Resonance {
+        /// The route that failed.
+        route: &'static str,
+        /// The wavenumber `n` with the smallest `|D(n)|`.
+        nearest_mode: u32,
+        /// `D(n) / A2` there.
+        relative_modal_stiffness: f64,
+        /// The solver's error.
+        #[source]
+        source: BvpError,
+    },
     /// Any other failure of the solver (mesh limit, options out of range, ...).
     #[error("{route}: {source}")]
     Solver {

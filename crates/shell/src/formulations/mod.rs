@@ -13,6 +13,10 @@
 //!
 //! The complete-ring routes also come as the even half ring `[0, pi]` ([`Geometry::HalfRing`]).
 //!
+//! ## Scaling
+//! The Eq. 6 routes solve in the stretched angle `x = L theta1`, `L = `[`eq6_scale`] (3.4 for the
+//! paper's model), which balances the six state components; [`RingSolution`] converts back.
+//!
 //! ## Tolerance
 //! [`RouteOptions::tol`] is passed to the solver as `rtol = tol` and `atol = tol * s`, where
 //! `s = (|P*|/pi) (1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|)` bounds the amplitude of the Fourier
@@ -31,7 +35,8 @@
 //! - Near a modal resonance `D(n) = 0` or the critical speed, every answer carries the solver's
 //!   condition estimate and the nearest resonance; where the collocation system is singular (or
 //!   its condition estimate exceeds the solver's limit) the route returns
-//!   [`FormulationError::Singular`]. No route returns NaN.
+//!   [`FormulationError::Singular`]; where the solver fails within [`RESONANCE_WINDOW`] of a
+//!   resonance, [`FormulationError::Resonance`]. No route returns NaN.
 //!
 //! ## Example
 //! ```
@@ -62,7 +67,7 @@ mod error;
 mod modes;
 mod solution;
 
-pub use complete_ring::Eq6;
+pub use complete_ring::{eq6_scale, Eq6};
 pub use coupled::Eq5;
 pub use error::FormulationError;
 pub use modes::Modes;
@@ -235,15 +240,22 @@ pub fn solve_route(
     }
     let opts = options.solver_options(c);
     let fail = |e: BvpError| map_error(c, name, e);
-    let two = || Domain::new(vec![-PI, 0.0, PI]);
-    let half = || Domain::interval(0.0, PI);
+    // The Eq. 6 routes work in the stretched angle x = L theta1 (complete_ring::eq6_scale).
+    let l = if route == Route::Coupled {
+        1.0
+    } else {
+        eq6_scale(c)
+    };
+    let two = || Domain::new(vec![-PI * l, 0.0, PI * l]);
+    let half = || Domain::interval(0.0, PI * l);
     let mut modes = None;
     let solution = match (route, geometry) {
         (Route::DodgeClosure, Geometry::TwoRegion) => {
             let m = Modes::new(c)?;
-            let bc = dodge::conditions(c, &m);
+            let bc = dodge::conditions(c, &m, l);
             modes = Some(m);
-            let problem = Problem::new(Eq6::new(c), bc, two().map_err(fail)?).map_err(fail)?;
+            let problem =
+                Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
             solve(&problem, &opts).map_err(fail)?
         }
         (Route::DodgeClosure, _) => {
@@ -254,13 +266,15 @@ pub fn solve_route(
             })
         }
         (Route::CompleteRing, Geometry::TwoRegion) => {
-            let bc = complete_ring::two_region_conditions(c);
-            let problem = Problem::new(Eq6::new(c), bc, two().map_err(fail)?).map_err(fail)?;
+            let bc = complete_ring::two_region_conditions(c, l);
+            let problem =
+                Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
             solve(&problem, &opts).map_err(fail)?
         }
         (Route::CompleteRing, _) => {
-            let bc = complete_ring::half_ring_conditions(c);
-            let problem = Problem::new(Eq6::new(c), bc, half().map_err(fail)?).map_err(fail)?;
+            let bc = complete_ring::half_ring_conditions(c, l);
+            let problem =
+                Problem::new(Eq6::with_scale(c, l), bc, half().map_err(fail)?).map_err(fail)?;
             solve(&problem, &opts).map_err(fail)?
         }
         (Route::Coupled, Geometry::TwoRegion) => {
@@ -275,8 +289,12 @@ pub fn solve_route(
             solve(&problem, &opts).map_err(fail)?
         }
     };
-    RingSolution::new(*c, route, geometry, solution, modes)
+    RingSolution::new(*c, route, geometry, l, solution, modes)
 }
+
+/// A solver failure within `|D(n)| / A2 < RESONANCE_WINDOW` of a modal resonance is reported as
+/// [`FormulationError::Resonance`].
+pub const RESONANCE_WINDOW: f64 = 1e-4;
 
 fn map_error(c: &Coefficients, route: &'static str, e: BvpError) -> FormulationError {
     match e {
@@ -292,6 +310,19 @@ fn map_error(c: &Coefficients, route: &'static str, e: BvpError) -> FormulationE
                 intervals,
                 nearest_mode,
                 relative_modal_stiffness,
+            }
+        }
+        source @ (BvpError::MeshLimit { .. } | BvpError::NewtonDiverged { .. }) => {
+            let (nearest_mode, relative_modal_stiffness) = nearest_resonance(c);
+            if relative_modal_stiffness.abs() < RESONANCE_WINDOW {
+                FormulationError::Resonance {
+                    route,
+                    nearest_mode,
+                    relative_modal_stiffness,
+                    source,
+                }
+            } else {
+                FormulationError::Solver { route, source }
             }
         }
         source => FormulationError::Solver { route, source },

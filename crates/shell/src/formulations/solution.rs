@@ -19,6 +19,8 @@ pub struct RingSolution {
     coefficients: Coefficients,
     route: Route,
     geometry: Geometry,
+    /// The stretch `L` of the angle: the solver's variable is `x = L theta1`.
+    scale: f64,
     solution: Solution,
     modes: Option<Modes>,
     gauss: Basis,
@@ -33,6 +35,7 @@ impl RingSolution {
         coefficients: Coefficients,
         route: Route,
         geometry: Geometry,
+        scale: f64,
         solution: Solution,
         modes: Option<Modes>,
     ) -> Result<Self, FormulationError> {
@@ -41,18 +44,22 @@ impl RingSolution {
             route: name,
             source,
         };
+        // d/dtheta = L d/dx, dtheta = dx / L.
+        let (l, l3) = (scale, scale.powi(3));
         let (integral_of_z, z3_at_pi) = match geometry {
             Geometry::TwoRegion => (
-                solution.integral_in_region(0, 0).map_err(e)?
-                    + solution.integral_in_region(1, 0).map_err(e)?,
+                (solution.integral_in_region(0, 0).map_err(e)?
+                    + solution.integral_in_region(1, 0).map_err(e)?)
+                    / l,
                 // z'''(pi-) for an even solution; the half difference with z'''(-pi+) is the
                 // same there and is what the integral of z'''' around the ring needs in general.
-                0.5 * (solution.value_in_region(1, PI, 0, 3).map_err(e)?
-                    - solution.value_in_region(0, -PI, 0, 3).map_err(e)?),
+                0.5 * l3
+                    * (solution.value_in_region(1, PI * l, 0, 3).map_err(e)?
+                        - solution.value_in_region(0, -PI * l, 0, 3).map_err(e)?),
             ),
             _ => (
-                2.0 * solution.integral_in_region(0, 0).map_err(e)?,
-                solution.value_in_region(0, PI, 0, 3).map_err(e)?,
+                2.0 * solution.integral_in_region(0, 0).map_err(e)? / l,
+                l3 * solution.value_in_region(0, PI * l, 0, 3).map_err(e)?,
             ),
         };
         let closure_gap = coefficients.closure_gap(integral_of_z, z3_at_pi);
@@ -60,6 +67,7 @@ impl RingSolution {
             coefficients,
             route,
             geometry,
+            scale,
             solution,
             modes,
             // Exact for the piecewise polynomials of degree k + m - 1 <= 12.
@@ -102,9 +110,16 @@ impl RingSolution {
         &self.coefficients
     }
 
-    /// The collocation solution itself (components `z`, and `psi` for [`Route::Coupled`]).
+    /// The collocation solution itself (components `z`, and `psi` for [`Route::Coupled`]), in
+    /// the solver's variable `x = L theta1` ([`scale`](Self::scale)).
     pub fn solution(&self) -> &Solution {
         &self.solution
+    }
+
+    /// The stretch `L` of the solver's variable `x = L theta1` (1 for [`Route::Coupled`],
+    /// [`super::eq6_scale`] for the Eq. 6 routes).
+    pub fn scale(&self) -> f64 {
+        self.scale
     }
 
     /// The solver's diagnostics (mesh, error estimate, iterations, condition estimate, time).
@@ -140,7 +155,7 @@ impl RingSolution {
     /// `A3 psi' = A4 - z'''' - A1 z'' - A2 z`, integrated from `psi(0) = 0`:
     ///
     /// ```text
-    /// A3 psi(theta) = A4 theta - (z'''(theta) - z'''(0+-)) - A1 (z'(theta) - z'(0)) - A2 int_0^theta z
+    /// A3 psi(theta) = -(z'''(theta) - z'''(0+-)) - A1 (z'(theta) - z'(0)) - A2 int_0^theta (z - z_p)
     /// ```
     ///
     /// For the Dodge closure `psi` does not close: `psi(pi-) - psi(-pi+)` is the closure gap.
@@ -160,15 +175,19 @@ impl RingSolution {
         let right = t >= 0.0;
         let z3 = self.eval(t, 0, 3, right) - self.eval(0.0, 0, 3, right);
         let z1 = self.eval(t, 0, 1, right) - self.eval(0.0, 0, 1, right);
-        (c.a4 * t - z3 - c.a1 * z1 - c.a2 * self.integral_from_load(t)) / c.a3
+        // A4 theta - A2 int z = -A2 int (z - z_p), since A4 = A2 z_p: integrating z - z_p
+        // avoids the cancellation between the two at high speed.
+        (-z3 - c.a1 * z1 - c.a2 * self.integral_from_load(t)) / c.a3
     }
 
-    /// `int_0^theta z` (signed), on the solution's mesh with a 7-point Gauss rule.
+    /// `int_0^theta (z - z_p)` (signed), on the solution's mesh with a 7-point Gauss rule.
     fn integral_from_load(&self, t: f64) -> f64 {
+        let x = t * self.scale;
+        let zp = self.coefficients.z_particular();
         let (region, sign, end) = match self.geometry {
-            Geometry::TwoRegion if t < 0.0 => (0, -1.0, t),
-            Geometry::TwoRegion => (1, 1.0, t),
-            _ => (0, 1.0, t.abs()),
+            Geometry::TwoRegion if x < 0.0 => (0, -1.0, x),
+            Geometry::TwoRegion => (1, 1.0, x),
+            _ => (0, 1.0, x.abs()),
         };
         let pts = self.solution.mesh().points(region);
         let (lo, hi) = if sign > 0.0 { (0.0, end) } else { (end, 0.0) };
@@ -185,10 +204,10 @@ impl RingSolution {
                     * self
                         .solution
                         .value_in_region(region, a + h * s, 0, 0)
-                        .unwrap_or(0.0);
+                        .map_or(0.0, |z| z - zp);
             }
         }
-        let value = sign * acc;
+        let value = sign * acc / self.scale;
         if self.geometry == Geometry::HalfRing && t < 0.0 {
             -value
         } else {
@@ -265,10 +284,17 @@ impl RingSolution {
                 (0, t.abs(), if left && odd { -1.0 } else { 1.0 })
             }
         };
-        sign * self
-            .solution
-            .value_in_region(region, x, component, derivative)
-            .unwrap_or(f64::NAN)
+        let l = self.scale;
+        sign * l.powi(derivative as i32)
+            * self
+                .solution
+                .value_in_region(
+                    region,
+                    (x * l).clamp(-PI * l, PI * l),
+                    component,
+                    derivative,
+                )
+                .unwrap_or(f64::NAN)
     }
 }
 

@@ -1,0 +1,190 @@
+//! `ringstiff solve --method colloc-dodge | colloc-ring | colloc-coupled` through the built
+//! binary: the same JSON contract as the closed-form methods, plus the solver's diagnostics.
+
+use serde_json::Value;
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_ringstiff"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn json(args: &[&str]) -> Value {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    assert!(!out.contains("NaN"), "{out}");
+    serde_json::from_str(&out).expect("one JSON object")
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+fn relative_max(a: &[f64], b: &[f64]) -> f64 {
+    let d = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    d / b.iter().map(|y| y.abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn collocation_methods_keep_the_json_contract() {
+    let closed = json(&["solve", "--method", "eq15", "--json"]);
+    for (method, half) in [
+        ("colloc-dodge", false),
+        ("colloc-ring", false),
+        ("colloc-ring", true),
+        ("colloc-coupled", false),
+        ("colloc-coupled", true),
+    ] {
+        let mut args = vec!["solve", "--method", method, "--json", "--repeat", "3"];
+        if half {
+            args.push("--half-ring");
+        }
+        let v = json(&args);
+        assert_eq!(v["method"], method);
+        let theta = floats(&v["theta"]);
+        assert_eq!(floats(&v["z"]).len(), theta.len());
+        assert_eq!(floats(&v["psi"]).len(), theta.len());
+        for key in ["z_particular", "closure_gap", "psi_jump", "integral_of_z"] {
+            assert!(v[key].as_f64().unwrap().is_finite(), "{method}: {key}");
+        }
+        for key in ["alpha2", "wbar2", "kbar", "pstar"] {
+            assert!(v["groups"][key].is_number(), "{key}");
+        }
+        // The eigensolver's roots, in the cubic's notation, match the cubic formula's.
+        for key in ["b1", "a2", "b2", "q1", "q2_re", "q2_im"] {
+            let (a, b) = (
+                v["roots"][key].as_f64().unwrap(),
+                closed["roots"][key].as_f64().unwrap(),
+            );
+            assert!(
+                (a - b).abs() < 1e-10 * b.abs(),
+                "{method}: {key} {a} vs {b}"
+            );
+        }
+        let d = &v["diagnostics"];
+        assert!(d["solve_seconds"].as_f64().unwrap() > 0.0);
+        assert_eq!(d["repeats"], 3);
+        for key in ["intervals", "mesh_iterations", "newton_iterations", "k"] {
+            assert!(d[key].as_u64().unwrap() > 0, "{method}: {key}");
+        }
+        for key in [
+            "scaled_error_estimate",
+            "error_estimate_z",
+            "condition_estimate",
+            "tol",
+        ] {
+            assert!(d[key].as_f64().unwrap().is_finite(), "{method}: {key}");
+        }
+        assert!(d["scaled_error_estimate"].as_f64().unwrap() <= 1.0);
+        assert_eq!(d["geometry"], if half { "half-ring" } else { "two-region" });
+        // MATH.md section 8: 0.0207 in (Eq. 15) and 0.0194 in (complete ring) per lb at 400 rpm.
+        let defl = v["physical"]["load_point_deflection_in"].as_f64().unwrap();
+        let want = if method == "colloc-dodge" {
+            -0.0207
+        } else {
+            -0.0194
+        };
+        assert!((defl - want).abs() < 0.00005, "{method}: {defl}");
+        let gap = v["physical"]["closure_gap_in"].as_f64().unwrap();
+        let want = if method == "colloc-dodge" {
+            8.87e-3
+        } else {
+            0.0
+        };
+        assert!((gap - want).abs() < 0.005e-3, "{method}: gap {gap}");
+    }
+}
+
+#[test]
+fn collocation_agrees_with_the_closed_forms_through_the_cli() {
+    let theta = "0,0.1,0.3,0.7,1.5,2.5,3.141592653589793,-0.5";
+    let z = |method: &str| {
+        floats(&json(&["solve", "--method", method, "--theta", theta, "--json"])["z"])
+    };
+    let eq15 = z("eq15");
+    assert!(relative_max(&z("colloc-dodge"), &eq15) < 1e-9);
+    let ring = z("ring-closed");
+    for method in ["colloc-ring", "colloc-coupled", "ring-series"] {
+        assert!(relative_max(&z(method), &ring) < 1e-10, "{method}");
+    }
+}
+
+#[test]
+fn tol_and_k_reach_the_solver() {
+    let v = json(&[
+        "solve",
+        "--method",
+        "colloc-ring",
+        "--half-ring",
+        "--tol",
+        "1e-6",
+        "--k",
+        "4",
+        "--json",
+    ]);
+    assert_eq!(v["diagnostics"]["k"], 4);
+    assert_eq!(v["diagnostics"]["tol"], 1e-6);
+    let coarse = v["diagnostics"]["intervals"].as_u64().unwrap();
+    let v = json(&[
+        "solve",
+        "--method",
+        "colloc-ring",
+        "--half-ring",
+        "--tol",
+        "1e-12",
+        "--k",
+        "4",
+        "--json",
+    ]);
+    assert!(v["diagnostics"]["intervals"].as_u64().unwrap() > coarse);
+    let (code, _, err) = run(&["solve", "--method", "colloc-ring", "--tol", "0"]);
+    assert_ne!(code, 0);
+    assert!(err.contains("tol"), "{err}");
+}
+
+#[test]
+fn at_rest_eq6_methods_fail_cleanly_and_the_coupled_method_solves() {
+    for method in ["colloc-dodge", "colloc-ring"] {
+        let (code, out, err) = run(&["solve", "--method", method, "--rpm", "0"]);
+        assert_ne!(code, 0, "{out}");
+        assert!(
+            err.contains("colloc-coupled") && !err.contains("NaN"),
+            "{err}"
+        );
+    }
+    let v = json(&[
+        "solve",
+        "--method",
+        "colloc-coupled",
+        "--rpm",
+        "0",
+        "--json",
+    ]);
+    let series = json(&["solve", "--method", "ring-series", "--rpm", "0", "--json"]);
+    assert!(relative_max(&floats(&v["z"]), &floats(&series["z"])) < 1e-10);
+}
+
+#[test]
+fn the_table_reports_the_collocation_diagnostics() {
+    let (code, out, err) = run(&["solve", "--method", "colloc-coupled", "--half-ring"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("collocation (half ring, k = 6") && out.contains("subintervals"),
+        "{out}"
+    );
+}
