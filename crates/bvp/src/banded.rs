@@ -304,7 +304,8 @@ impl BorderedBand {
         let mut x = vec![1.0 / n as f64; n];
         let mut est: f64 = 0.0;
         let mut last_j = usize::MAX;
-        for _ in 0..5 {
+        // Hager's iteration usually stops after two steps; three bound its cost.
+        for _ in 0..3 {
             let mut y = x.clone();
             self.solve(&mut y);
             if y.iter().any(|v| !v.is_finite()) {

@@ -36,6 +36,13 @@ pub(crate) struct Spare {
     w: Vec<f64>,
 }
 
+impl Spare {
+    /// Number of subinterval blocks held.
+    pub fn blocks(&self) -> usize {
+        self.blocks.len()
+    }
+}
+
 /// Unknowns and condensed blocks on one mesh.
 pub(crate) struct Discrete<'a> {
     pub lay: &'a Layout,
@@ -122,13 +129,22 @@ impl<'a> Discrete<'a> {
         }
     }
 
-    /// Max-norm of the collocation, continuity and condition residuals at the current iterate
-    /// (uses the last factorization of the local blocks).
+    /// Max-norm of the collocation, continuity and condition residuals at the current iterate.
     pub fn residual<S: OdeSystem, C: Conditions>(
         &mut self,
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
-        self.refresh(prob)
+        let lay = self.lay;
+        let (mstar, kn) = (lay.mstar, lay.local());
+        let mut res: f64 = 0.0;
+        for (q, iv) in self.intervals.iter().enumerate() {
+            let zl = &self.z[iv.state..iv.state + mstar];
+            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
+            let w = &self.w[q * kn..(q + 1) * kn];
+            let lr = residual_norms(&prob.system, lay, iv, zl, zr, w, &self.p, &mut self.scratch)?;
+            res = res.max(lr.collocation).max(lr.continuity);
+        }
+        Ok(res.max(self.conditions_residual(&prob.conditions)?))
     }
 
     /// Give back the buffers for reuse.

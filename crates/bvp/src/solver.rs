@@ -1,6 +1,7 @@
 //! The control loop: solve on a mesh and on its halving, estimate, select, repeat
 //! (COLNEW's `contrl`).
 
+use std::cell::RefCell;
 use std::time::Instant;
 
 use crate::conditions::Conditions;
@@ -13,6 +14,28 @@ use crate::mesh::Mesh;
 use crate::options::SolverOptions;
 use crate::problem::{OdeSystem, Problem};
 use crate::solution::Solution;
+
+thread_local! {
+    /// Buffers of finished solves on this thread, reused by the next solve: a solver called in
+    /// a loop (sweeps, benchmarks, continuation) then allocates its per-subinterval blocks once.
+    static SPARES: RefCell<Vec<Spare>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Spares of more subintervals than this are not kept.
+const SPARE_LIMIT: usize = 4096;
+
+fn take_spare() -> Spare {
+    SPARES.with(|s| s.borrow_mut().pop().unwrap_or_default())
+}
+
+fn give_spare(spare: Spare) {
+    SPARES.with(|s| {
+        let mut pool = s.borrow_mut();
+        if pool.len() < 2 && spare.blocks() <= SPARE_LIMIT {
+            pool.push(spare);
+        }
+    })
+}
 
 /// Condition estimates above this are checked for growth under mesh halving.
 const SINGULAR_FLOOR: f64 = 1e9;
@@ -157,7 +180,7 @@ fn run<S: OdeSystem, C: Conditions>(
     let mut newton_total = 0;
     let mut best = (f64::INFINITY, 0usize);
     let mut source: Option<Solution> = None;
-    let (mut spare_coarse, mut spare_fine) = (Spare::default(), Spare::default());
+    let (mut spare_coarse, mut spare_fine) = (take_spare(), take_spare());
     for pass in 1..=options.max_mesh_iterations {
         if !fixed && 2 * mesh.intervals() > options.max_intervals {
             return Err(BvpError::MeshLimit {
@@ -255,7 +278,10 @@ fn run<S: OdeSystem, C: Conditions>(
                 atol: options.atol,
                 rtol: options.rtol,
             };
-            return Ok(Solution::from_discrete(chosen, diagnostics));
+            let solution = Solution::from_discrete(chosen, diagnostics);
+            give_spare(coarse.into_spare());
+            give_spare(fine.into_spare());
+            return Ok(solution);
         }
         let next = next_mesh(&mesh, &est);
         params = fine.p.clone();
