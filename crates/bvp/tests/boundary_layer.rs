@@ -1,7 +1,9 @@
 //! A boundary layer: `eps u'' = -u'` on `[0, 1]`, `u(0) = 0`, `u(1) = 1`,
 //! exact `u = (1 - e^(-x/eps)) / (1 - e^(-1/eps))`, layer of width `eps` at `x = 0`.
 
+mod common;
 use bvp::*;
+use common::*;
 
 const EPS: f64 = 1e-3;
 
@@ -69,4 +71,26 @@ fn mesh_limit_reports_the_best_error() {
         }
         other => panic!("expected a mesh-limit error, got {other:?}"),
     }
+}
+
+#[test]
+fn a_resolved_layer_converges_at_the_collocation_order() {
+    // eps = 0.05: the layer is resolved by uniform meshes of 16..64 subintervals.
+    let eps = 0.05;
+    let sys = FnSystem::new(vec![2], move |_x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = -z[1] / eps
+    })
+    .linear();
+    let bc = LinearConditions::new()
+        .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 0.0)
+        .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 1.0);
+    let domain = Domain::interval(0.0, 1.0).unwrap();
+    let prob = Problem::new(sys, bc, domain.clone()).unwrap();
+    let exact = move |x: f64| (-(x / eps)).exp_m1() / (-(1.0 / eps)).exp_m1();
+    let k = 3;
+    let mut interior = Vec::new();
+    for n in [16, 32, 64] {
+        interior.push(errors_on_uniform_mesh(&prob, &domain, k, n, 0, 0, &exact).interior);
+    }
+    assert_order("interior", &interior, (k + 2) as f64, 0.4);
 }

@@ -2,7 +2,9 @@
 //! `lambda = 1`. Exact `u = -2 ln( cosh((x - 1/2) t / 2) / cosh(t / 4) )` where `t` solves
 //! `t = sqrt(2 lambda) cosh(t / 4)` (two roots, about 1.517 and 10.939).
 
+mod common;
 use bvp::*;
+use common::*;
 
 const LAMBDA: f64 = 1.0;
 
@@ -106,4 +108,20 @@ fn no_solution_past_the_fold_is_a_newton_failure() {
             other.map(|s| s.diagnostics().clone())
         ),
     }
+}
+
+#[test]
+fn newton_on_fixed_meshes_converges_at_the_collocation_order() {
+    let t = theta_root(1.0);
+    let domain = Domain::interval(0.0, 1.0).unwrap();
+    let prob = problem();
+    let k = 3;
+    let (mut interior, mut mesh) = (Vec::new(), Vec::new());
+    for n in [2, 4, 8] {
+        let e = errors_on_uniform_mesh(&prob, &domain, k, n, 0, 0, &|x| exact(t, x));
+        interior.push(e.interior);
+        mesh.push(e.mesh);
+    }
+    assert_order("interior", &interior, (k + 2) as f64, 0.4);
+    assert_order("mesh", &mesh, (2 * k) as f64, 0.6);
 }

@@ -62,3 +62,31 @@ fn wrong_number_of_conditions_is_a_dimension_error() {
         other => panic!("expected a dimension mismatch, got {:?}", other.err()),
     }
 }
+
+#[test]
+fn eigenvalue_converges_at_the_mesh_point_order() {
+    // The eigenvalue is fixed by end values, so it inherits the O(h^(2k)) superconvergence.
+    let mut errors = Vec::new();
+    let k = 2;
+    for n in [2, 4, 8] {
+        let guess = |x: f64, _r: usize, z: &mut [f64]| {
+            z[0] = x.sin();
+            z[1] = x.cos();
+        };
+        let start = Start::default()
+            .guess(&guess)
+            .parameters(vec![1.2])
+            .mesh(Mesh::uniform(&Domain::interval(0.0, PI).unwrap(), n));
+        let opts = SolverOptions {
+            k,
+            ..Default::default()
+        };
+        let sol = solve_on_mesh(&problem(), &opts, &start).unwrap();
+        errors.push((sol.parameters()[0] - 1.0).abs());
+    }
+    let orders: Vec<f64> = errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    assert!(
+        orders[orders.len() - 1] >= (2 * k) as f64 - 0.6,
+        "orders {orders:?} from {errors:?}"
+    );
+}

@@ -51,7 +51,11 @@ fn adaptive_solve_meets_the_tolerance() {
         }
         assert!(sol.diagnostics().scaled_error_estimate <= 1.0);
         // One Newton step solves the linear collocation equations to rounding.
-        assert!(sol.diagnostics().residual < 1e-10, "k={k}: residual {:e}", sol.diagnostics().residual);
+        assert!(
+            sol.diagnostics().residual < 1e-10,
+            "k={k}: residual {:e}",
+            sol.diagnostics().residual
+        );
         assert_eq!(
             sol.diagnostics().newton_iterations,
             2 * sol.diagnostics().mesh_iterations,

@@ -2,7 +2,9 @@
 //! exact `u = erf(x / sqrt(2 eps)) / erf(1 / sqrt(2 eps))`; checked through `u'`, which has the
 //! closed form `u' = c exp(-x^2 / (2 eps))`, integrated numerically for `u`.
 
+mod common;
 use bvp::*;
+use common::*;
 
 const EPS: f64 = 1e-4;
 
@@ -49,4 +51,37 @@ fn interior_layer_is_found_and_resolved() {
             assert!(odd.abs() < 1e-8, "k={k}: not odd at {x}");
         }
     }
+}
+
+#[test]
+fn a_resolved_turning_point_converges_at_the_collocation_order() {
+    // eps = 0.05 on uniform meshes; u' = c exp(-x^2 / (2 eps)) with c fixed by u(1) - u(-1) = 2.
+    let eps = 0.05;
+    let sys = FnSystem::new(vec![2], move |x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = -x * z[1] / eps
+    })
+    .linear();
+    let bc = LinearConditions::new()
+        .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], -1.0)
+        .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 1.0);
+    let domain = Domain::interval(-1.0, 1.0).unwrap();
+    let prob = Problem::new(sys, bc, domain.clone()).unwrap();
+    // c = 2 / int_{-1}^{1} exp(-s^2 / (2 eps)) ds, by a 200-panel Gauss rule (exact to rounding).
+    let rule = Basis::gauss(8);
+    let mut integral = 0.0;
+    for panel in 0..200 {
+        let a = -1.0 + 2.0 * panel as f64 / 200.0;
+        for (t, w) in rule.points().iter().zip(rule.weights()) {
+            let s = a + 0.01 * t;
+            integral += 0.01 * w * (-s * s / (2.0 * eps)).exp();
+        }
+    }
+    let c = 2.0 / integral;
+    let exact_d1 = move |x: f64| c * (-x * x / (2.0 * eps)).exp();
+    let k = 3;
+    let mut interior = Vec::new();
+    for n in [8, 16, 32] {
+        interior.push(errors_on_uniform_mesh(&prob, &domain, k, n, 0, 1, &exact_d1).interior);
+    }
+    assert_order("interior u'", &interior, (k + 1) as f64, 0.4);
 }
