@@ -1,11 +1,19 @@
 //! Cost of one solve of each collocation route at tolerance 1e-10 (k = 6) on the paper's model
 //! at 400 rpm (public case 1), from the coefficients to the solved problem with its closure gap.
 //! Goals: the two-region complete ring <= 100 us, the half rings (Eq. 6 and coupled) <= 50 us.
+//! The `solve` group times `bvp::solve` alone on the same problems, so that the cost of the
+//! route's own work (building the conditions, the eigensolver of the Dodge closure, the solver's
+//! quadrature of `z` for the closure gap) can be read off as the difference.
 //! Run with `cargo bench --bench routes`.
 
+use bvp::{solve, Domain, Problem};
 use criterion::{criterion_group, criterion_main, Criterion};
-use shell::formulations::{solve_route, Geometry, Route, RouteOptions};
+use shell::formulations::{
+    complete_ring, coupled, dodge, eq6_scale, solve_route, Eq5, Eq6, Geometry, Modes, Route,
+    RouteOptions,
+};
 use shell::{Coefficients, Groups};
+use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -54,6 +62,52 @@ fn routes(cr: &mut Criterion) {
             })
         });
     }
+    g.finish();
+
+    let so = opts.solver_options(&c);
+    let l = eq6_scale(&c);
+    let two = |l: f64| Domain::new(vec![-PI * l, 0.0, PI * l]).unwrap();
+    let half = |l: f64| Domain::interval(0.0, PI * l).unwrap();
+    let mut g = cr.benchmark_group("solve");
+    let p = Problem::new(
+        Eq6::with_scale(&c, l),
+        complete_ring::two_region_conditions(&c, l),
+        two(l),
+    )
+    .unwrap();
+    g.bench_function("colloc-ring/two-region", |b| {
+        b.iter(|| solve(black_box(&p), &so).unwrap())
+    });
+    let p = Problem::new(
+        Eq6::with_scale(&c, l),
+        complete_ring::half_ring_conditions(&c, l),
+        half(l),
+    )
+    .unwrap();
+    g.bench_function("colloc-ring/half-ring", |b| {
+        b.iter(|| solve(black_box(&p), &so).unwrap())
+    });
+    let p = Problem::new(
+        Eq5::with_gauge(&c),
+        coupled::two_region_conditions(&c),
+        two(1.0),
+    )
+    .unwrap();
+    g.bench_function("colloc-coupled/two-region", |b| {
+        b.iter(|| solve(black_box(&p), &so).unwrap())
+    });
+    let p = Problem::new(Eq5::new(&c), coupled::half_ring_conditions(&c), half(1.0)).unwrap();
+    g.bench_function("colloc-coupled/half-ring", |b| {
+        b.iter(|| solve(black_box(&p), &so).unwrap())
+    });
+    let m = Modes::new(&c).unwrap();
+    let p = Problem::new(Eq6::with_scale(&c, l), dodge::conditions(&c, &m, l), two(l)).unwrap();
+    g.bench_function("colloc-dodge/two-region", |b| {
+        b.iter(|| solve(black_box(&p), &so).unwrap())
+    });
+    g.bench_function("modes (companion eigensolver)", |b| {
+        b.iter(|| Modes::new(black_box(&c)).unwrap())
+    });
     g.finish();
 }
 

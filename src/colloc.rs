@@ -16,7 +16,8 @@ use analytic::CubicRoots;
 use num_complex::Complex64;
 use serde::Serialize;
 use shell::formulations::{
-    solve_route, FormulationError, Geometry, Modes, Route, RouteOptions as SolverSettings,
+    nearest_resonance, solve_route, FormulationError, Geometry, Modes, Route,
+    RouteOptions as SolverSettings,
 };
 use shell::Coefficients;
 
@@ -110,7 +111,7 @@ pub fn run(
         None => Modes::new(c).ok(),
     };
     let d = s.diagnostics();
-    let report = s.report(&[], None);
+    let (nearest_mode, relative_modal_stiffness) = nearest_resonance(c);
     Ok(CollocOutcome {
         z: thetas.iter().map(|&t| s.z(t)).collect(),
         psi: thetas.iter().map(|&t| s.psi(t)).collect(),
@@ -139,9 +140,9 @@ pub fn run(
             mesh_iterations: d.mesh_iterations,
             condition_estimate: d.condition_estimate,
             bvp_seconds: d.solve_seconds,
-            nearest_mode: report.nearest_mode,
-            relative_modal_stiffness: report.relative_modal_stiffness,
-            gauge_parameter: report.gauge_parameter,
+            nearest_mode,
+            relative_modal_stiffness,
+            gauge_parameter: s.solution().parameters().first().copied(),
         },
     })
 }

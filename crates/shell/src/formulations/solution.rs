@@ -27,7 +27,6 @@ pub struct RingSolution {
     integral_of_z: f64,
     z3_at_pi: f64,
     closure_gap: f64,
-    psi_jump: f64,
 }
 
 impl RingSolution {
@@ -63,7 +62,7 @@ impl RingSolution {
             ),
         };
         let closure_gap = coefficients.closure_gap(integral_of_z, z3_at_pi);
-        let mut out = Self {
+        let out = Self {
             coefficients,
             route,
             geometry,
@@ -75,13 +74,10 @@ impl RingSolution {
             integral_of_z,
             z3_at_pi,
             closure_gap,
-            psi_jump: 0.0,
         };
-        out.psi_jump = out.psi_one_sided(PI, false) - out.psi_one_sided(-PI, false);
         for (quantity, value) in [
             ("the integral of z", out.integral_of_z),
             ("the closure gap", out.closure_gap),
-            ("psi(pi) - psi(-pi)", out.psi_jump),
             ("z(0)", out.z(0.0)),
         ] {
             if !value.is_finite() {
@@ -235,8 +231,9 @@ impl RingSolution {
 
     /// `psi(pi-) - psi(-pi+)` directly: from the second component for [`Route::Coupled`], from
     /// the integrated first of Eqs. 5 for the Eq. 6 routes.
+    /// Computed on request: for the Eq. 6 routes it integrates `z` over the whole ring.
     pub fn psi_jump(&self) -> f64 {
-        self.psi_jump
+        self.psi_one_sided(PI, false) - self.psi_one_sided(-PI, false)
     }
 
     /// The load-point deflection measured from the running, unloaded state, `z(0) - z_p`.
@@ -258,7 +255,7 @@ impl RingSolution {
             load_point_deflection: self.load_point_deflection(),
             integral_of_z: self.integral_of_z,
             closure_gap: self.closure_gap,
-            psi_jump: self.psi_jump,
+            psi_jump: self.psi_jump(),
             gauge_parameter: self.solution.parameters().first().copied(),
             roots: self.modes.as_ref().map(|m| m.roots.clone()),
             nearest_mode,
