@@ -132,7 +132,7 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
         assert!(s.diagnostics().condition_estimate > far.diagnostics().condition_estimate);
     }
     // Closer still, the condition estimate grows with 1/D(6).
-    let conds: Vec<f64> = [1e-4, 1e-6, 1e-8]
+    let conds: Vec<f64> = [1e-4, 1e-6]
         .iter()
         .map(|d| {
             let c = Coefficients::new(
@@ -141,14 +141,26 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
                     .unwrap(),
             );
             let s = solve(&c, Route::CompleteRing, Geometry::HalfRing);
-            eprintln!(
-                "offset {d:e}: condition {:e}",
-                s.diagnostics().condition_estimate
-            );
             s.diagnostics().condition_estimate
         })
         .collect();
-    assert!(conds[2] > 10.0 * conds[0], "{conds:?}");
+    assert!(conds[1] > 10.0 * conds[0], "{conds:?}");
+    // At 1e-8 (D(6)/A2 ~ 1e-9) the problem's conditioning is past what double precision
+    // resolves: a typed error, not an answer.
+    let c = Coefficients::new(
+        &paper(3000.0)
+            .with_wbar2(resonance_wbar2() * (1.0 + 1e-8))
+            .unwrap(),
+    );
+    for (route, geometry) in RING_ROUTES {
+        match solve_route(&c, route, geometry, &RouteOptions::default()) {
+            Err(FormulationError::Singular { .. } | FormulationError::Resonance { .. }) => {}
+            other => panic!(
+                "{route:?} {geometry:?}: expected a singular-system error, got {:?}",
+                other.map(|s| s.diagnostics().clone())
+            ),
+        }
+    }
 }
 
 #[test]

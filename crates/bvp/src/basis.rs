@@ -99,6 +99,47 @@ impl Basis {
         acc * t
     }
 
+    /// `P(t) = sum_s values[s] L_s(t)`, the interpolant of `values` at the points, by the
+    /// barycentric formula in `O(k)`.
+    pub fn interpolate(&self, values: &[f64], t: f64) -> f64 {
+        let mut num = 0.0;
+        let mut den = 0.0;
+        for ((&tj, &bj), &vj) in self.points.iter().zip(&self.bary).zip(values) {
+            let d = t - tj;
+            if d == 0.0 {
+                return vj;
+            }
+            let c = bj / d;
+            num += c * vj;
+            den += c;
+        }
+        num / den
+    }
+
+    /// `sum_s values[s] J_q(t, s)` for every `q` in `1..=qmax` at once (`out[q - 1]`): the
+    /// interpolant is evaluated once at each node of the 8-point rule and reused for every `q`,
+    /// which makes evaluating a whole state `O(8 (k + m))` instead of `O(8 k^2 m)`.
+    pub fn integrals_of_interpolant(&self, values: &[f64], t: f64, qmax: usize, out: &mut [f64]) {
+        for v in out[..qmax].iter_mut() {
+            *v = 0.0;
+        }
+        let (nodes, weights) = &self.quad;
+        for (&g, &wg) in nodes.iter().zip(weights) {
+            let tau = t * g;
+            let pv = wg * self.interpolate(values, tau);
+            // (t - tau)^(q-1) / (q-1)! for q = 1, 2, ...
+            let mut tay = 1.0;
+            let d = t - tau;
+            for (q, o) in out[..qmax].iter_mut().enumerate() {
+                *o += tay * pv;
+                tay *= d / (q + 1) as f64;
+            }
+        }
+        for o in out[..qmax].iter_mut() {
+            *o *= t;
+        }
+    }
+
     /// `L_s^(d)(t)`: the `d`-th derivative of the Lagrange polynomial `L_s` at `t`.
     pub fn lagrange_derivative(&self, d: usize, t: f64, s: usize) -> f64 {
         let c = &self.coef[s];
@@ -219,6 +260,22 @@ mod tests {
             }
             // J_1(1, s) equals the quadrature weight.
             assert!((b.integral(1, 1.0, s) - b.weights()[s]).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn integrals_of_the_interpolant_match_the_basis_integrals() {
+        let b = Basis::gauss(6);
+        let values = [0.3, -1.0, 2.0, 0.5, -0.25, 1.5];
+        let mut out = [0.0; 7];
+        for &t in &[0.0, 0.2, 0.77, 1.0] {
+            b.integrals_of_interpolant(&values, t, 7, &mut out);
+            for q in 1..=7 {
+                let direct: f64 = (0..6).map(|s| values[s] * b.integral(q, t, s)).sum();
+                assert!((out[q - 1] - direct).abs() < 1e-15, "t={t} q={q}");
+            }
+            let p: f64 = (0..6).map(|s| values[s] * b.lagrange(t, s)).sum();
+            assert!((b.interpolate(&values, t) - p).abs() < 1e-14);
         }
     }
 

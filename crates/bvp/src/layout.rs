@@ -35,6 +35,8 @@ pub(crate) struct Tables {
     pub tt: Vec<Vec<f64>>,
     /// Tables at the points error estimation and mesh transfer use.
     pub samples: Vec<PointTable>,
+    /// `j_next[m * k + s] = J_(m+1)(1, s)`, `m <= max m`: integrals of the solution.
+    pub j_next: Vec<f64>,
 }
 
 /// Tables by `(k, max order)`.
@@ -86,7 +88,12 @@ impl Tables {
                     .collect(),
             })
             .collect();
+        let j_next = (0..=mmax)
+            .flat_map(|m| (0..k).map(move |s| (m, s)))
+            .map(|(m, s)| basis.integral(m + 1, 1.0, s))
+            .collect();
         Tables {
+            j_next,
             basis,
             jt,
             j1,
@@ -153,6 +160,24 @@ impl Layout {
         self.t.basis.k()
     }
 
+    /// Integral of `u_i` over a subinterval of length `h`, exactly: `h [sum_p z_p h^p / (p+1)! +
+    /// h^m sum_s w_s J_(m+1)(1, s)]`.
+    pub fn integral_over(&self, h: f64, z: &[f64], w: &[f64], i: usize) -> f64 {
+        let m = self.orders[i];
+        let off = self.offsets[i];
+        let mut v = 0.0;
+        let mut f = 1.0;
+        for p in 0..m {
+            f *= h / (p + 1) as f64;
+            v += z[off + p] * f;
+        }
+        let j = &self.t.j_next;
+        let acc: f64 = (0..self.k())
+            .map(|s| w[s * self.n + i] * j[m * self.k() + s])
+            .sum();
+        v + h.powi(m as i32 + 1) * acc
+    }
+
     /// [`state_at`](Self::state_at) from a table.
     pub fn state_with(&self, tab: &PointTable, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
         let k = self.k();
@@ -185,8 +210,19 @@ impl Layout {
     /// unknowns `w` (`w[s * n + i]`), for every component and derivative `j < m_i`.
     pub fn state_at(&self, t: f64, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
         let k = self.k();
+        let mut wi = [0.0; 16];
+        let mut ints = [0.0; 32];
         for (i, &m) in self.orders.iter().enumerate() {
             let off = self.offsets[i];
+            for s in 0..k {
+                wi[s] = w[s * self.n + i];
+            }
+            let ints = if m <= ints.len() {
+                &mut ints[..m]
+            } else {
+                &mut vec![0.0; m][..]
+            };
+            self.t.basis.integrals_of_interpolant(&wi[..k], t, m, ints);
             for j in 0..m {
                 let mut v = 0.0;
                 let mut hp = 1.0;
@@ -195,11 +231,7 @@ impl Layout {
                     hp *= h * t / (p + 1) as f64;
                 }
                 let q = m - j;
-                let mut acc = 0.0;
-                for s in 0..k {
-                    acc += w[s * self.n + i] * self.t.basis.integral(q, t, s);
-                }
-                out[off + j] = v + h.powi(q as i32) * acc;
+                out[off + j] = v + h.powi(q as i32) * ints[q - 1];
             }
         }
     }
@@ -218,10 +250,21 @@ impl Layout {
                 hp *= h * t / (p + 1) as f64;
             }
             let q = m - d;
-            let acc: f64 = (0..k)
-                .map(|s| w[s * self.n + i] * self.t.basis.integral(q, t, s))
-                .sum();
-            v + h.powi(q as i32) * acc
+            let mut wi = [0.0; 16];
+            for s in 0..k {
+                wi[s] = w[s * self.n + i];
+            }
+            let mut ints = vec![0.0; q];
+            self.t
+                .basis
+                .integrals_of_interpolant(&wi[..k], t, q, &mut ints);
+            v + h.powi(q as i32) * ints[q - 1]
+        } else if d == m {
+            let mut wi = [0.0; 16];
+            for s in 0..k {
+                wi[s] = w[s * self.n + i];
+            }
+            self.t.basis.interpolate(&wi[..k], t)
         } else {
             let e = d - m;
             let acc: f64 = (0..k)

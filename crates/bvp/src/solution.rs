@@ -183,9 +183,8 @@ impl Solution {
         Ok(())
     }
 
-    /// Integral of `u_component` over region `region`, by the `k`-point Gauss rule on each
-    /// subinterval (exact up to the polynomial degree `k + m - 1 <= 2k - 1`, otherwise of the
-    /// same order as the solution).
+    /// Integral of `u_component` over region `region`, exact for the piecewise polynomial (one
+    /// closed-form sum per subinterval).
     pub fn integral_in_region(&self, region: usize, component: usize) -> Result<f64, BvpError> {
         if component >= self.lay.n {
             return Err(BvpError::DimensionMismatch {
@@ -194,7 +193,6 @@ impl Solution {
                 got: component,
             });
         }
-        let pts = self.mesh.points(region.min(self.mesh.region_count() - 1));
         if region >= self.mesh.region_count() {
             return Err(BvpError::DimensionMismatch {
                 what: "region index",
@@ -202,16 +200,22 @@ impl Solution {
                 got: region,
             });
         }
-        // Gauss rule with enough points to integrate the piecewise polynomial exactly.
-        let m = self.lay.orders[component];
-        let rule = crate::basis::Basis::gauss((self.lay.k() + m).div_ceil(2).max(1));
-        let mut acc = 0.0;
-        for w in pts.windows(2) {
-            let h = w[1] - w[0];
-            for (t, wt) in rule.points().iter().zip(rule.weights()) {
-                acc += h * wt * self.value_in_region(region, w[0] + h * t, component, 0)?;
-            }
-        }
+        let kn = self.lay.local();
+        let mstar = self.lay.mstar;
+        let acc = self
+            .intervals
+            .iter()
+            .enumerate()
+            .filter(|(_, iv)| iv.0 == region)
+            .map(|(q, &(_, _, h, state))| {
+                self.lay.integral_over(
+                    h,
+                    &self.z[state..state + mstar],
+                    &self.w[q * kn..(q + 1) * kn],
+                    component,
+                )
+            })
+            .sum();
         Ok(acc)
     }
 

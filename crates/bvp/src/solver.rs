@@ -283,6 +283,28 @@ fn run<S: OdeSystem, C: Conditions>(
             give_spare(fine.into_spare());
             return Ok(solution);
         }
+        // Before refining, make sure the misses are not those of a singular system.
+        let cond = fine.condition_estimate();
+        if cond.is_nan() || cond > options.ill_conditioned {
+            return Err(BvpError::SingularSystem {
+                kind: Singularity::IllConditioned {
+                    condition_estimate: cond,
+                },
+                intervals: fine.mesh.intervals(),
+            });
+        }
+        if cond > SINGULAR_FLOOR {
+            let coarse_cond = coarse.condition_estimate();
+            if cond > SINGULAR_GROWTH * coarse_cond {
+                return Err(BvpError::SingularSystem {
+                    kind: Singularity::LooksSingular {
+                        coarse: coarse_cond,
+                        fine: cond,
+                    },
+                    intervals: fine.mesh.intervals(),
+                });
+            }
+        }
         let next = next_mesh(&mesh, &est);
         params = fine.p.clone();
         if !linear {

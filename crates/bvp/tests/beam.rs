@@ -43,6 +43,22 @@ fn beam_solution_and_its_derivatives_to_tolerance() {
 }
 
 #[test]
+fn integral_of_the_solution_is_exact_for_its_polynomial() {
+    let (prob, _) = problem();
+    let opts = SolverOptions::default()
+        .with_k(5)
+        .unwrap()
+        .with_tolerance(1e-10)
+        .unwrap();
+    let sol = solve(&prob, &opts).unwrap();
+    // int_0^1 sin(pi x) dx = 2 / pi
+    let v = sol.integral_in_region(0, 0).unwrap();
+    assert!((v - 2.0 / PI).abs() < 1e-10, "integral {v}");
+    assert!(sol.integral_in_region(1, 0).is_err());
+    assert!(sol.integral_in_region(0, 3).is_err());
+}
+
+#[test]
 fn beam_orders_match_theory() {
     let (prob, domain) = problem();
     for k in [2, 3, 4] {
