@@ -32,9 +32,16 @@ pub fn coefficients(alpha2: f64, wbar2: f64, kbar: f64, pstar: f64) -> Coefficie
     Coefficients::new(&Groups::new(alpha2, wbar2, kbar, pstar).expect("valid groups"))
 }
 
+/// Solver tolerance of the agreement tests: a decade below the tightest agreement they assert
+/// (1e-10), since the solver's tolerance bounds each route's own error, and two routes' errors add.
+pub const TEST_TOL: f64 = 1e-11;
+
 pub fn solve(c: &Coefficients, route: Route, geometry: Geometry) -> RingSolution {
-    solve_route(c, route, geometry, &RouteOptions::default())
-        .unwrap_or_else(|e| panic!("{route:?} {geometry:?}: {e}"))
+    let opts = RouteOptions {
+        tol: TEST_TOL,
+        ..RouteOptions::default()
+    };
+    solve_route(c, route, geometry, &opts).unwrap_or_else(|e| panic!("{route:?} {geometry:?}: {e}"))
 }
 
 pub fn z_of(s: &RingSolution, t: &[f64]) -> Vec<f64> {

@@ -2,9 +2,10 @@
 //! and `newmsh`).
 //!
 //! With `v` on a mesh and `v2` on the mesh with every subinterval halved, the error of `v2` in
-//! `u_i^(j)` (`j < m_i`) is estimated as `|v2 - v| / (2^p - 1)` with `p = k + m_i - j`, the order
-//! of collocation at `k` Gauss points between mesh points (Ascher, Christiansen and Russell 1979,
-//! Theorem 3.1; mesh points are superconvergent, of order `2k`). Each coarse subinterval is
+//! `u_i^(j)` (`j < m_i`) is estimated as `|v2 - v| / (2^p - 1)` with `p = min(k + m_i - j, 2k)`:
+//! collocation at `k` Gauss points is of order `k + m_i - j` between mesh points and `2k` at them
+//! (Ascher, Christiansen and Russell 1979, Theorem 3.1), and the mesh values' error reaches every
+//! point, so the smaller order governs. Each coarse subinterval is
 //! sampled at eight points (see [`SAMPLES`]), and the estimate is doubled for safety.
 
 use crate::discrete::Discrete;
@@ -81,7 +82,9 @@ pub(crate) fn estimate(
             for (i, &m) in lay.orders.iter().enumerate() {
                 for j in 0..m {
                     let c = lay.offsets[i] + j;
-                    let p = k + m - j;
+                    // Between mesh points O(h^(k+m-j)), but never better than the O(h^(2k)) that the
+                    // mesh values carry everywhere (it dominates when k < m).
+                    let p = (k + m - j).min(2 * k);
                     let two_p = 2f64.powi(p as i32);
                     // Error of the fine solution, or (for_coarse) of the coarse one.
                     let e = ESTIMATE_SAFETY * (vf[c] - vc[c]).abs()

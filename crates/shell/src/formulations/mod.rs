@@ -238,7 +238,14 @@ pub fn solve_route(
     if route != Route::Coupled && c.regime() == Regime::Static {
         return Err(FormulationError::Static { route: name });
     }
-    let opts = options.solver_options(c);
+    // The tolerance controls the answers, z (and psi on the coupled route), like COLNEW's
+    // `ltol`; the higher derivatives are then as accurate as z's accuracy requires.
+    let controlled = if route == Route::Coupled {
+        vec![(0, 0), (1, 0)]
+    } else {
+        vec![(0, 0)]
+    };
+    let opts = options.solver_options(c).controlling(controlled);
     let fail = |e: BvpError| map_error(c, name, e);
     // The Eq. 6 routes work in the stretched angle x = L theta1 (complete_ring::eq6_scale).
     let l = if route == Route::Coupled {
