@@ -64,7 +64,8 @@ fn routes(cr: &mut Criterion) {
     }
     g.finish();
 
-    let so = opts.solver_options(&c);
+    let so = opts.solver_options(&c, Route::CompleteRing);
+    let so_coupled = opts.solver_options(&c, Route::Coupled);
     let l = eq6_scale(&c);
     let two = |l: f64| Domain::new(vec![-PI * l, 0.0, PI * l]).unwrap();
     let half = |l: f64| Domain::interval(0.0, PI * l).unwrap();
@@ -94,11 +95,11 @@ fn routes(cr: &mut Criterion) {
     )
     .unwrap();
     g.bench_function("colloc-coupled/two-region", |b| {
-        b.iter(|| solve(black_box(&p), &so).unwrap())
+        b.iter(|| solve(black_box(&p), &so_coupled).unwrap())
     });
     let p = Problem::new(Eq5::new(&c), coupled::half_ring_conditions(&c), half(1.0)).unwrap();
     g.bench_function("colloc-coupled/half-ring", |b| {
-        b.iter(|| solve(black_box(&p), &so).unwrap())
+        b.iter(|| solve(black_box(&p), &so_coupled).unwrap())
     });
     let m = Modes::new(&c).unwrap();
     let p = Problem::new(Eq6::with_scale(&c, l), dodge::conditions(&c, &m, l), two(l)).unwrap();

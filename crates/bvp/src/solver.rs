@@ -283,7 +283,9 @@ fn run<S: OdeSystem, C: Conditions>(
             give_spare(fine.into_spare());
             return Ok(solution);
         }
-        // Before refining, make sure the misses are not those of a singular system.
+        // Before refining, make sure the misses are not those of a singular system. (The growth
+        // test of the accepting pass is not applied here: on under-resolved meshes the condition
+        // estimate of a regular problem can still be climbing.)
         let cond = fine.condition_estimate();
         if cond.is_nan() || cond > options.ill_conditioned {
             return Err(BvpError::SingularSystem {
@@ -292,18 +294,6 @@ fn run<S: OdeSystem, C: Conditions>(
                 },
                 intervals: fine.mesh.intervals(),
             });
-        }
-        if cond > SINGULAR_FLOOR {
-            let coarse_cond = coarse.condition_estimate();
-            if cond > SINGULAR_GROWTH * coarse_cond {
-                return Err(BvpError::SingularSystem {
-                    kind: Singularity::LooksSingular {
-                        coarse: coarse_cond,
-                        fine: cond,
-                    },
-                    intervals: fine.mesh.intervals(),
-                });
-            }
         }
         let next = next_mesh(&mesh, &est);
         params = fine.p.clone();

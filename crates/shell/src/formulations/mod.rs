@@ -178,9 +178,16 @@ impl RouteOptions {
         Ok(())
     }
 
-    /// The solver's options for coefficients `c`: `rtol = tol`, `atol = tol * s` with
-    /// `s = `[`deflection_scale`]`(c)`.
-    pub fn solver_options(&self, c: &Coefficients) -> SolverOptions {
+    /// The solver's options for `route` on coefficients `c`: `rtol = tol`, `atol = tol * s` with
+    /// `s = `[`deflection_scale`]`(c)`, controlling the error of the answers only: `z`, and on the
+    /// coupled route also `psi` (like COLNEW's `ltol`); the higher derivatives are then as accurate
+    /// as `z`'s accuracy requires.
+    pub fn solver_options(&self, c: &Coefficients, route: Route) -> SolverOptions {
+        let controlled = if route == Route::Coupled {
+            vec![(0, 0), (1, 0)]
+        } else {
+            vec![(0, 0)]
+        };
         SolverOptions {
             k: self.k,
             atol: self.tol * deflection_scale(c).max(f64::MIN_POSITIVE),
@@ -188,6 +195,7 @@ impl RouteOptions {
             max_intervals: self.max_intervals,
             ..SolverOptions::default()
         }
+        .controlling(controlled)
     }
 }
 
@@ -238,14 +246,7 @@ pub fn solve_route(
     if route != Route::Coupled && c.regime() == Regime::Static {
         return Err(FormulationError::Static { route: name });
     }
-    // The tolerance controls the answers, z (and psi on the coupled route), like COLNEW's
-    // `ltol`; the higher derivatives are then as accurate as z's accuracy requires.
-    let controlled = if route == Route::Coupled {
-        vec![(0, 0), (1, 0)]
-    } else {
-        vec![(0, 0)]
-    };
-    let opts = options.solver_options(c).controlling(controlled);
+    let opts = options.solver_options(c, route);
     let fail = |e: BvpError| map_error(c, name, e);
     // The Eq. 6 routes work in the stretched angle x = L theta1 (complete_ring::eq6_scale).
     let l = if route == Route::Coupled {
