@@ -39,10 +39,14 @@ fn give_spare(spare: Spare) {
 
 /// Condition estimates above this are checked for growth under mesh halving.
 const SINGULAR_FLOOR: f64 = 1e9;
-/// Growth of the condition estimate under halving that marks a singular continuous problem: a
-/// regular problem's estimate settles (ratio near 1, at most about 2 from the doubled size);
-/// a singular one's grows like `2^p` with `p` the order of the discretization error.
-const SINGULAR_GROWTH: f64 = 8.0;
+/// Growth of the condition estimate under halving that marks a singular continuous problem:
+/// `2^(2k-2)`, at least 32. The smallest eigenvalue of the discrete problem then falls like its
+/// error, `h^(2k)` for the superconvergent mesh values (`tests/periodic.rs`: a growth of 2443 for
+/// `k = 5`); regular problems on under-resolved meshes were seen to grow by up to 186 (the coupled
+/// ring, `k = 6`, whose estimates are inflated by the scale of `psi''`'s coefficients).
+fn singular_growth(k: usize) -> f64 {
+    2f64.powi(2 * k as i32 - 2).max(32.0)
+}
 
 /// A guess of the state `(u_0, u_0', ..., u_1, ...)` at `x` in `region`.
 pub type StateGuess<'a> = &'a dyn Fn(f64, usize, &mut [f64]);
@@ -243,7 +247,7 @@ fn run<S: OdeSystem, C: Conditions>(
             };
             if !fixed && cond > SINGULAR_FLOOR {
                 let coarse_cond = coarse.condition_estimate();
-                if cond > SINGULAR_GROWTH * coarse_cond {
+                if cond > singular_growth(options.k) * coarse_cond {
                     return Err(BvpError::SingularSystem {
                         kind: Singularity::LooksSingular {
                             coarse: coarse_cond,
