@@ -178,6 +178,29 @@ impl Layout {
         v + h.powi(m as i32 + 1) * acc
     }
 
+    /// Integral of `u_i` from the left end of a subinterval of length `h` to `t` in `[0, 1]`
+    /// of it: `h [sum_p z_p h^p t^(p+1) / (p+1)! + h^m sum_s w_s J_(m+1)(t, s)]`.
+    pub fn partial_integral(&self, t: f64, h: f64, z: &[f64], w: &[f64], i: usize) -> f64 {
+        let m = self.orders[i];
+        let off = self.offsets[i];
+        let k = self.k();
+        let mut v = 0.0;
+        let mut f = 1.0;
+        for p in 0..m {
+            f *= h * t / (p + 1) as f64;
+            v += z[off + p] * f;
+        }
+        let mut wi = [0.0; 16];
+        for s in 0..k {
+            wi[s] = w[s * self.n + i];
+        }
+        let mut ints = vec![0.0; m + 1];
+        self.t
+            .basis
+            .integrals_of_interpolant(&wi[..k], t, m + 1, &mut ints);
+        v + h.powi(m as i32 + 1) * ints[m]
+    }
+
     /// [`state_at`](Self::state_at) from a table.
     pub fn state_with(&self, tab: &PointTable, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
         let k = self.k();

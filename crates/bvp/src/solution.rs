@@ -219,6 +219,63 @@ impl Solution {
         Ok(acc)
     }
 
+    /// Integral of `u_component` over `[a, b]` inside region `region` (`b < a` gives the negative),
+    /// exact for the piecewise polynomial.
+    ///
+    /// ```
+    /// # use bvp::*;
+    /// let sys = FnSystem::new(vec![1], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = 1.0).linear();
+    /// let bc = LinearConditions::new().row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 0.0);
+    /// let sol = solve(&Problem::new(sys, bc, Domain::interval(0.0, 2.0)?)?, &SolverOptions::default())?;
+    /// // u = x: the integral from 0.5 to 1.5 is 1.
+    /// assert!((sol.integral_between(0, 0, 0.5, 1.5)? - 1.0).abs() < 1e-13);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn integral_between(
+        &self,
+        region: usize,
+        component: usize,
+        a: f64,
+        b: f64,
+    ) -> Result<f64, BvpError> {
+        Ok(self.antiderivative(region, component, b)?
+            - self.antiderivative(region, component, a)?)
+    }
+
+    /// `int_{region start}^x u_component`.
+    fn antiderivative(&self, region: usize, component: usize, x: f64) -> Result<f64, BvpError> {
+        if component >= self.lay.n {
+            return Err(BvpError::DimensionMismatch {
+                what: "component index",
+                expected: self.lay.n,
+                got: component,
+            });
+        }
+        let (q, t) = self.locate(region, x)?;
+        let kn = self.lay.local();
+        let mstar = self.lay.mstar;
+        let mut acc = 0.0;
+        for (p, &(r, _, h, state)) in self.intervals.iter().enumerate().take(q) {
+            if r == region {
+                acc += self.lay.integral_over(
+                    h,
+                    &self.z[state..state + mstar],
+                    &self.w[p * kn..(p + 1) * kn],
+                    component,
+                );
+            }
+        }
+        let (_, _, h, state) = self.intervals[q];
+        acc += self.lay.partial_integral(
+            t,
+            h,
+            &self.z[state..state + mstar],
+            &self.w[q * kn..(q + 1) * kn],
+            component,
+        );
+        Ok(acc)
+    }
+
     /// Internal: the pieces needed to warm-start another solve.
     pub(crate) fn warm(
         &self,

@@ -6,7 +6,7 @@ use super::{nearest_resonance, Geometry, Route};
 use crate::coefficients::Coefficients;
 use crate::ring::Model;
 use crate::units::M_PER_IN;
-use bvp::{Basis, Diagnostics, Solution};
+use bvp::{Diagnostics, Solution};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -23,7 +23,6 @@ pub struct RingSolution {
     scale: f64,
     solution: Solution,
     modes: Option<Modes>,
-    gauss: Basis,
     integral_of_z: f64,
     z3_at_pi: f64,
     closure_gap: f64,
@@ -70,7 +69,6 @@ impl RingSolution {
             solution,
             modes,
             // Exact for the piecewise polynomials of degree k + m - 1 <= 12.
-            gauss: Basis::gauss(7),
             integral_of_z,
             z3_at_pi,
             closure_gap,
@@ -176,33 +174,24 @@ impl RingSolution {
         (-z3 - c.a1 * z1 - c.a2 * self.integral_from_load(t)) / c.a3
     }
 
-    /// `int_0^theta (z - z_p)` (signed), on the solution's mesh with a 7-point Gauss rule.
+    /// `int_0^theta (z - z_p)` (signed), exact for the solver's piecewise polynomial.
     fn integral_from_load(&self, t: f64) -> f64 {
         let x = t * self.scale;
         let zp = self.coefficients.z_particular();
-        let (region, sign, end) = match self.geometry {
-            Geometry::TwoRegion if x < 0.0 => (0, -1.0, x),
-            Geometry::TwoRegion => (1, 1.0, x),
-            _ => (0, 1.0, x.abs()),
+        let (region, lo, hi) = match self.geometry {
+            Geometry::TwoRegion if x < 0.0 => (0, x, 0.0),
+            Geometry::TwoRegion => (1, 0.0, x),
+            _ => (0, 0.0, x.abs()),
         };
-        let pts = self.solution.mesh().points(region);
-        let (lo, hi) = if sign > 0.0 { (0.0, end) } else { (end, 0.0) };
-        let mut acc = 0.0;
-        for w in pts.windows(2) {
-            let (a, b) = (w[0].max(lo), w[1].min(hi));
-            if b <= a {
-                continue;
-            }
-            let h = b - a;
-            for (s, wt) in self.gauss.points().iter().zip(self.gauss.weights()) {
-                acc += h
-                    * wt
-                    * self
-                        .solution
-                        .value_in_region(region, a + h * s, 0, 0)
-                        .map_or(0.0, |z| z - zp);
-            }
-        }
+        let acc = self
+            .solution
+            .integral_between(region, 0, lo, hi)
+            .map_or(0.0, |v| v - zp * (hi - lo));
+        let sign = if self.geometry == Geometry::TwoRegion && x < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
         let value = sign * acc / self.scale;
         if self.geometry == Geometry::HalfRing && t < 0.0 {
             -value
