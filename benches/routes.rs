@@ -1,4 +1,4 @@
-//! Cost of one solve of each collocation route at tolerance 1e-10 (k = 6) on the paper's model
+//! Cost of one solve of each collocation route at tolerance 1e-10 (k = 7, the routes' default) on the paper's model
 //! at 400 rpm (public case 1), from the coefficients to the solved problem with its closure gap.
 //! Goals: the two-region complete ring <= 100 us, the half rings (Eq. 6 and coupled) <= 50 us.
 //! The `solve` group times `bvp::solve` alone on the same problems, so that the cost of the

@@ -72,7 +72,7 @@ pub struct RouteOptions {
     pub half_ring: bool,
     /// Collocation routes: tolerance, relative to the deflection. Default `1e-10`.
     pub tol: f64,
-    /// Collocation routes: Gauss points per subinterval. Default 6.
+    /// Collocation routes: Gauss points per subinterval. Default 7.
     pub k: usize,
 }
 
@@ -82,7 +82,7 @@ impl Default for RouteOptions {
             series_rel_tol: 1e-15,
             half_ring: false,
             tol: 1e-10,
-            k: 6,
+            k: 7,
         }
     }
 }

@@ -184,7 +184,7 @@ fn the_table_reports_the_collocation_diagnostics() {
     let (code, out, err) = run(&["solve", "--method", "colloc-coupled", "--half-ring"]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        out.contains("collocation (half ring, k = 6") && out.contains("subintervals"),
+        out.contains("collocation (half ring, k = 7") && out.contains("subintervals"),
         "{out}"
     );
 }

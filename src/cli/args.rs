@@ -95,7 +95,7 @@ pub struct SolveArgs {
     #[arg(long, default_value_t = 1e-10)]
     pub tol: f64,
     /// Collocation methods: Gauss points per subinterval (1..=7).
-    #[arg(long, default_value_t = 6)]
+    #[arg(long, default_value_t = 7)]
     pub k: usize,
     /// Repeat the solve N times (the reported time is the median).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]

@@ -119,7 +119,8 @@ pub enum Geometry {
 pub struct RouteOptions {
     /// Relative tolerance on `z` (see the module documentation); default `1e-10`.
     pub tol: f64,
-    /// Gauss points per subinterval, `1..=7`; default 6.
+    /// Gauss points per subinterval, `1..=7`; default 7, the fastest at the default tolerance
+    /// in `cargo bench --bench routes` (the sixth-order problems favour high k).
     pub k: usize,
     /// Limit on the solver's subintervals; default 20 000.
     pub max_intervals: usize,
@@ -129,7 +130,7 @@ impl Default for RouteOptions {
     fn default() -> Self {
         Self {
             tol: 1e-10,
-            k: 6,
+            k: 7,
             max_intervals: 20_000,
         }
     }
