@@ -188,3 +188,27 @@ fn the_table_reports_the_collocation_diagnostics() {
         "{out}"
     );
 }
+
+#[test]
+fn compare_puts_every_route_side_by_side() {
+    let v = json(&["compare", "--repeat", "1", "--tol", "1e-11", "--json"]);
+    let rows = v["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 8);
+    for r in rows {
+        let method = r["method"].as_str().unwrap();
+        let vs_ring = r["vs_ring_closed"].as_f64().unwrap();
+        let vs_eq15 = r["vs_eq15"].as_f64().unwrap();
+        match method {
+            "eq15" | "colloc-dodge" => {
+                assert!(vs_eq15 < 1e-9, "{method}: {vs_eq15:e}");
+                // What Eq. 15 leaves out: a few percent, and a closure gap.
+                assert!(vs_ring > 1e-2, "{method}: {vs_ring:e}");
+                assert!(r["closure_gap_in"].as_f64().unwrap().abs() > 1e-3);
+            }
+            _ => {
+                assert!(vs_ring < 1e-10, "{method}: {vs_ring:e}");
+                assert!(r["closure_gap_in"].as_f64().unwrap().abs() < 1e-10);
+            }
+        }
+    }
+}

@@ -19,6 +19,9 @@ pub enum Command {
     Solve(Box<SolveArgs>),
     /// The paper's Table 1 (400 rpm) beside Eq. 15 and the complete ring.
     Table1(Table1Args),
+    /// Every route side by side on the paper's model: deflection, stiffness, closure gap,
+    /// agreement and time.
+    Compare(CompareArgs),
 }
 
 /// A named physical model.
@@ -108,6 +111,29 @@ pub struct SolveArgs {
 /// `ringstiff table1`.
 #[derive(Debug, Clone, Args)]
 pub struct Table1Args {
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `ringstiff compare`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct CompareArgs {
+    /// Speed, rpm.
+    #[arg(long, default_value_t = 400.0)]
+    pub rpm: f64,
+    /// Load, lb (outward positive).
+    #[arg(long, default_value_t = -1.0, allow_negative_numbers = true)]
+    pub load_lb: f64,
+    /// Collocation tolerance (1e-14 <= T < 1).
+    #[arg(long, default_value_t = 1e-10)]
+    pub tol: f64,
+    /// Collocation Gauss points per subinterval (1..=7).
+    #[arg(long, default_value_t = 7)]
+    pub k: usize,
+    /// Runs per route; the time reported is the median.
+    #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(1..))]
+    pub repeat: u32,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,

@@ -1,11 +1,12 @@
-//! The command line: arguments, the `solve` and `table1` jobs, and their errors.
+//! The command line: arguments, the `solve`, `table1` and `compare` jobs, and their errors.
 
 pub mod args;
+pub mod compare;
 pub mod error;
 pub mod solve;
 pub mod table1;
 
-pub use args::{Cli, Command, Preset, SolveArgs, Table1Args};
+pub use args::{Cli, Command, CompareArgs, Preset, SolveArgs, Table1Args};
 pub use error::CliError;
 
 use std::io::Write;
@@ -19,5 +20,6 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         None => solve::run(&SolveArgs::defaults(), out),
         Some(Command::Solve(a)) => solve::run(&a, out),
         Some(Command::Table1(a)) => table1::run(&a, out),
+        Some(Command::Compare(a)) => compare::run(&a, out),
     }
 }
