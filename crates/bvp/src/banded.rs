@@ -299,48 +299,17 @@ impl BorderedBand {
     /// factors (Higham, *Accuracy and Stability of Numerical Algorithms*, Alg. 15.3); needs the
     /// rows as assembled, so it is computed from a copy kept before factoring.
     pub fn condition_estimate(&mut self) -> f64 {
-        let n = self.unknowns();
-        let norm_a = self.norm1;
-        let mut x = vec![1.0 / n as f64; n];
-        let mut est: f64 = 0.0;
-        let mut last_j = usize::MAX;
-        // Hager's iteration usually stops after two steps; three bound its cost.
-        for _ in 0..3 {
-            let mut y = x.clone();
-            self.solve(&mut y);
-            if y.iter().any(|v| !v.is_finite()) {
-                return f64::INFINITY;
-            }
-            est = y.iter().map(|v| v.abs()).sum::<f64>();
-            let mut z: Vec<f64> = y
-                .iter()
-                .map(|v| if *v >= 0.0 { 1.0 } else { -1.0 })
-                .collect();
-            self.solve_transpose(&mut z);
-            let (j, zmax) = z.iter().enumerate().fold((0, 0.0f64), |(bj, bv), (i, v)| {
-                if v.abs() > bv {
-                    (i, v.abs())
-                } else {
-                    (bj, bv)
-                }
-            });
-            let ztx: f64 = z.iter().zip(&x).map(|(a, b)| a * b).sum();
-            if zmax <= ztx || j == last_j {
-                break;
-            }
-            last_j = j;
-            x.iter_mut().for_each(|v| *v = 0.0);
-            x[j] = 1.0;
-        }
-        let mut alt: Vec<f64> = (0..n)
-            .map(|i| {
-                let s = if i % 2 == 0 { 1.0 } else { -1.0 };
-                s * (1.0 + i as f64 / (n as f64 - 1.0).max(1.0))
-            })
-            .collect();
-        self.solve(&mut alt);
-        let a2 = 2.0 * alt.iter().map(|v| v.abs()).sum::<f64>() / (3.0 * n as f64);
-        norm_a * est.max(a2)
+        let (n, norm_a) = (self.unknowns(), self.norm1);
+        let this = std::cell::RefCell::new(self);
+        crate::condition::condition_1norm(
+            n,
+            norm_a,
+            |x| {
+                this.borrow_mut().solve(x);
+                true
+            },
+            |x| this.borrow_mut().solve_transpose(x),
+        )
     }
 }
 

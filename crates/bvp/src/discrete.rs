@@ -12,7 +12,8 @@ use crate::error::BvpError;
 use crate::jacobian::conditions_jacobian;
 use crate::layout::Layout;
 use crate::local::{
-    linearize, recover_local, refresh_residual, residual_norms, Interval, LocalBlock, Scratch,
+    linearize, recover_local, refresh_residual, residual_norms, Interval, LocalBlock,
+    LocalResidual, Scratch,
 };
 use crate::mesh::Mesh;
 use crate::options::LinearSolver;
@@ -135,15 +136,9 @@ impl<'a> Discrete<'a> {
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
         let lay = self.lay;
-        let (mstar, kn) = (lay.mstar, lay.local());
-        let mut res: f64 = 0.0;
-        for (q, iv) in self.intervals.iter().enumerate() {
-            let zl = &self.z[iv.state..iv.state + mstar];
-            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
-            let w = &self.w[q * kn..(q + 1) * kn];
-            let lr = residual_norms(&prob.system, lay, iv, zl, zr, w, &self.p, &mut self.scratch)?;
-            res = res.max(lr.collocation).max(lr.continuity);
-        }
+        let res = self.over_intervals(|iv, zl, zr, w, p, _block, sc| {
+            residual_norms(&prob.system, lay, iv, zl, zr, w, p, sc)
+        })?;
         Ok(res.max(self.conditions_residual(&prob.conditions)?))
     }
 
@@ -156,6 +151,40 @@ impl<'a> Discrete<'a> {
             z: self.z,
             w: self.w,
         }
+    }
+
+    /// Runs `f` on every subinterval with its left and right states and local values, and
+    /// returns the largest residual it reports.
+    fn over_intervals(
+        &mut self,
+        mut f: impl FnMut(
+            &Interval,
+            &[f64],
+            &[f64],
+            &[f64],
+            &[f64],
+            &mut LocalBlock,
+            &mut Scratch,
+        ) -> Result<LocalResidual, BvpError>,
+    ) -> Result<f64, BvpError> {
+        let (mstar, kn) = (self.lay.mstar, self.lay.local());
+        let mut res: f64 = 0.0;
+        for (q, iv) in self.intervals.iter().enumerate() {
+            let zl = &self.z[iv.state..iv.state + mstar];
+            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
+            let w = &self.w[q * kn..(q + 1) * kn];
+            let lr = f(
+                iv,
+                zl,
+                zr,
+                w,
+                &self.p,
+                &mut self.blocks[q],
+                &mut self.scratch,
+            )?;
+            res = res.max(lr.collocation).max(lr.continuity);
+        }
+        Ok(res)
     }
 
     fn unknowns(&self) -> usize {
@@ -213,26 +242,13 @@ impl<'a> Discrete<'a> {
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
         let lay = self.lay;
-        let (mstar, kn) = (lay.mstar, lay.local());
-        let mut res: f64 = 0.0;
-        for (q, iv) in self.intervals.iter().enumerate() {
-            let zl = &self.z[iv.state..iv.state + mstar];
-            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
-            let w = &self.w[q * kn..(q + 1) * kn];
-            let lr = linearize(
-                &prob.system,
-                lay,
-                iv,
-                zl,
-                zr,
-                w,
-                &self.p,
-                &mut self.blocks[q],
-                &mut self.scratch,
-            )
-            .map_err(|e| with_intervals(e, self.intervals.len()))?;
-            res = res.max(lr.collocation).max(lr.continuity);
-        }
+        let (mstar, _) = (lay.mstar, lay.local());
+        let n = self.intervals.len();
+        let mut res = self
+            .over_intervals(|iv, zl, zr, w, p, block, sc| {
+                linearize(&prob.system, lay, iv, zl, zr, w, p, block, sc)
+            })
+            .map_err(|e| with_intervals(e, n))?;
         res = res.max(self.conditions_residual(&prob.conditions)?);
         let (mut dgdy, mut dgdp) = (
             std::mem::take(&mut self.dgdy),
@@ -481,25 +497,9 @@ impl<'a> Discrete<'a> {
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
         let lay = self.lay;
-        let (mstar, kn) = (lay.mstar, lay.local());
-        let mut res: f64 = 0.0;
-        for (q, iv) in self.intervals.iter().enumerate() {
-            let zl = &self.z[iv.state..iv.state + mstar];
-            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
-            let w = &self.w[q * kn..(q + 1) * kn];
-            let lr = refresh_residual(
-                &prob.system,
-                lay,
-                iv,
-                zl,
-                zr,
-                w,
-                &self.p,
-                &mut self.blocks[q],
-                &mut self.scratch,
-            )?;
-            res = res.max(lr.collocation).max(lr.continuity);
-        }
+        let res = self.over_intervals(|iv, zl, zr, w, p, block, sc| {
+            refresh_residual(&prob.system, lay, iv, zl, zr, w, p, block, sc)
+        })?;
         Ok(res.max(self.conditions_residual(&prob.conditions)?))
     }
 

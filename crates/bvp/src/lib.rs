@@ -72,6 +72,7 @@
 
 mod banded;
 mod basis;
+mod condition;
 mod conditions;
 mod dense_lu;
 mod diagnostics;

@@ -123,46 +123,11 @@ impl SparseSystem {
                 .sum();
             norm_a = norm_a.max(s);
         }
-        let mut x = vec![1.0 / n as f64; n];
-        let mut est = 0.0;
-        let mut last_j = usize::MAX;
-        for _ in 0..5 {
-            let mut y = x.clone();
-            if self.solve(&mut y).is_err() {
-                return f64::INFINITY;
-            }
-            est = y.iter().map(|v| v.abs()).sum::<f64>();
-            let mut z: Vec<f64> = y
-                .iter()
-                .map(|v| if *v >= 0.0 { 1.0 } else { -1.0 })
-                .collect();
-            self.solve_transpose(&mut z);
-            let (j, zmax) = z.iter().enumerate().fold((0, 0.0f64), |(bj, bv), (i, v)| {
-                if v.abs() > bv {
-                    (i, v.abs())
-                } else {
-                    (bj, bv)
-                }
-            });
-            let ztx: f64 = z.iter().zip(&x).map(|(a, b)| a * b).sum();
-            if zmax <= ztx || j == last_j {
-                break;
-            }
-            last_j = j;
-            x.iter_mut().for_each(|v| *v = 0.0);
-            x[j] = 1.0;
-        }
-        // Higham's alternative lower bound guards against the estimator's known failure cases.
-        let mut alt: Vec<f64> = (0..n)
-            .map(|i| {
-                let s = if i % 2 == 0 { 1.0 } else { -1.0 };
-                s * (1.0 + i as f64 / (n as f64 - 1.0).max(1.0))
-            })
-            .collect();
-        if self.solve(&mut alt).is_ok() {
-            let a2 = 2.0 * alt.iter().map(|v| v.abs()).sum::<f64>() / (3.0 * n as f64);
-            est = est.max(a2);
-        }
-        norm_a * est
+        crate::condition::condition_1norm(
+            n,
+            norm_a,
+            |x| self.solve(x).is_ok(),
+            |x| self.solve_transpose(x),
+        )
     }
 }
