@@ -371,50 +371,29 @@ pub(crate) fn refresh_residual<S: OdeSystem>(
     block: &mut LocalBlock,
     sc: &mut Scratch,
 ) -> Result<LocalResidual, BvpError> {
-    let k = lay.k();
-    let (n, mstar, np) = (lay.n, lay.mstar, lay.np);
-    let kn = k * n;
-    let stride = mstar + np + 1;
-    let mmax = *lay.orders.iter().max().unwrap_or(&1);
-    fill_powers(&mut sc.hp, &mut sc.hf, iv.h, mmax);
+    // F into sc.rhs, E into sc.e.
+    let norms = residual_norms(sys, lay, iv, zl, zr, w, p, sc)?;
+    let mstar = lay.mstar;
+    let stride = mstar + lay.np + 1;
     let mut rhs = std::mem::take(&mut sc.rhs);
-    rhs.clear();
-    rhs.resize(kn, 0.0);
-    let mut dummy = Vec::new();
-    let fmax = collocation_residual(
-        sys, lay, iv, zl, w, p, sc, 1, 0, false, &mut rhs, &mut dummy,
-    );
-    let fmax = match fmax {
-        Ok(v) => v,
-        Err(e) => {
-            sc.rhs = rhs;
-            return Err(e);
-        }
-    };
     block.lu.solve_in_place(&mut rhs, 1, &mut sc.lu_tmp);
     for (row, v) in rhs.iter().enumerate() {
         block.xyphi[row * stride + stride - 1] = *v;
     }
     sc.rhs = rhs;
-    continuity_residual(lay, &sc.hp, &sc.hf, zl, zr, w, &mut sc.e);
     let mut bphi = std::mem::take(&mut sc.bphi);
     bphi.clear();
     bphi.resize(mstar, 0.0);
     apply_b(lay, &sc.hp, &block.xyphi, stride, stride - 1, &mut bphi);
-    let mut emax: f64 = 0.0;
     for c in 0..mstar {
         block.crhs[c] = -sc.e[c] - bphi[c];
-        emax = emax.max(sc.e[c].abs());
     }
     sc.bphi = bphi;
-    Ok(LocalResidual {
-        collocation: fmax,
-        continuity: emax,
-    })
+    Ok(norms)
 }
 
 /// Max-norms of the collocation residual `F` and the continuity residual `E` at an iterate,
-/// without touching the factorization.
+/// without touching the factorization; leaves `F` in `sc.rhs` and `E` in `sc.e`.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn residual_norms<S: OdeSystem>(
     sys: &S,
@@ -432,9 +411,20 @@ pub(crate) fn residual_norms<S: OdeSystem>(
     let mut rhs = std::mem::take(&mut sc.rhs);
     rhs.clear();
     rhs.resize(kn, 0.0);
-    let mut dummy = Vec::new();
+    let mut unused = Vec::new();
     let fmax = collocation_residual(
-        sys, lay, iv, zl, w, p, sc, 1, 0, false, &mut rhs, &mut dummy,
+        sys,
+        lay,
+        iv,
+        zl,
+        w,
+        p,
+        sc,
+        1,
+        0,
+        false,
+        &mut rhs,
+        &mut unused,
     );
     sc.rhs = rhs;
     let fmax = fmax?;
