@@ -39,6 +39,7 @@ pub(crate) struct BorderedBand {
     norm1: f64,
     prow: Vec<f64>,
     pborder: Vec<f64>,
+    colvals: Vec<f64>,
 }
 
 /// Elimination found no usable pivot at this column.
@@ -146,12 +147,15 @@ impl BorderedBand {
                 self.active.push(self.order[next]);
                 next += 1;
             }
+            // Column j of the active rows, read once for the pivot search and the updates.
+            self.colvals.clear();
             let mut best = 0.0;
             let mut at = usize::MAX;
             for (a, &r) in self.active.iter().enumerate() {
-                let v = self.value(r, j).abs();
-                if v > best {
-                    best = v;
+                let v = self.value(r, j);
+                self.colvals.push(v);
+                if v.abs() > best {
+                    best = v.abs();
                     at = a;
                 }
             }
@@ -159,6 +163,7 @@ impl BorderedBand {
                 return Err(BandSingular { column: j });
             }
             let p = self.active.swap_remove(at);
+            self.colvals.swap_remove(at);
             self.pivot_row.push(p);
             let (ps, pe) = (self.start[p], self.end[p]);
             let pv = self.band[p * w + j - ps];
@@ -171,7 +176,7 @@ impl BorderedBand {
                 .extend_from_slice(&self.border[p * nb..(p + 1) * nb]);
             for a in 0..self.active.len() {
                 let r = self.active[a];
-                let v = self.value(r, j);
+                let v = self.colvals[a];
                 if v == 0.0 {
                     continue;
                 }
