@@ -125,3 +125,59 @@ fn newton_on_fixed_meshes_converges_at_the_collocation_order() {
     assert_order("interior", &interior, (k + 2) as f64, 0.4);
     assert_order("mesh", &mesh, (2 * k) as f64, 0.6);
 }
+
+/// Bratu with its analytic Jacobian, for comparison with the finite-difference default.
+struct BratuWithJacobian(f64);
+
+impl OdeSystem for BratuWithJacobian {
+    fn orders(&self) -> &[usize] {
+        &[2]
+    }
+    fn rhs(&self, _x: f64, _r: usize, z: &[f64], _p: &[f64], f: &mut [f64]) {
+        f[0] = -self.0 * z[0].exp();
+    }
+    fn jacobian(&self, _x: f64, _r: usize, z: &[f64], _p: &[f64], dfdz: &mut [f64], _dfdp: &mut [f64]) -> bool {
+        dfdz[0] = -self.0 * z[0].exp();
+        true
+    }
+}
+
+fn bratu_conditions() -> LinearConditions {
+    LinearConditions::new()
+        .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 0.0)
+        .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 0.0)
+}
+
+#[test]
+fn analytic_and_finite_difference_jacobians_agree() {
+    let opts = SolverOptions::default().with_tolerance(1e-10).unwrap();
+    let fd = solve(&problem(), &opts).unwrap();
+    let exact = Problem::new(BratuWithJacobian(LAMBDA), bratu_conditions(), Domain::interval(0.0, 1.0).unwrap()).unwrap();
+    let an = solve(&exact, &opts).unwrap();
+    for i in 0..=10 {
+        let x = i as f64 / 10.0;
+        assert!((an.value(x, 0, 0).unwrap() - fd.value(x, 0, 0).unwrap()).abs() < 1e-10);
+    }
+    check(&an, theta_root(1.0));
+}
+
+#[test]
+fn warm_start_for_new_data_and_on_a_new_mesh() {
+    // Continuation in lambda: the lambda = 1 solution starts lambda = 2 on a mesh of its own.
+    let opts = SolverOptions::default().with_tolerance(1e-10).unwrap();
+    let first = solve(&problem(), &opts).unwrap();
+    let domain = Domain::interval(0.0, 1.0).unwrap();
+    let next = Problem::new(BratuWithJacobian(2.0), bratu_conditions(), domain.clone()).unwrap();
+    let start = Start::default().from_solution(&first).mesh(Mesh::uniform(&domain, 7));
+    let sol = solve_from(&next, &opts, &start).unwrap();
+    // lambda = 2: t solves t = 2 cosh(t / 4) (lower root), u = -2 ln(cosh((x - 1/2) t / 2) / cosh(t / 4)).
+    let mut t: f64 = 2.0;
+    for _ in 0..100 {
+        t -= (t - 2.0 * (t / 4.0).cosh()) / (1.0 - 0.5 * (t / 4.0).sinh());
+    }
+    for i in 0..=20 {
+        let x = i as f64 / 20.0;
+        let exact = -2.0 * (((x - 0.5) * t / 2.0).cosh() / (t / 4.0).cosh()).ln();
+        assert!((sol.value(x, 0, 0).unwrap() - exact).abs() < 1e-9, "x={x}");
+    }
+}
