@@ -196,7 +196,7 @@ fn compare_puts_every_route_side_by_side() {
     assert_eq!(rows.len(), 8);
     for r in rows {
         let method = r["method"].as_str().unwrap();
-        let vs_ring = r["vs_ring_closed"].as_f64().unwrap();
+        let vs_ring = r["vs_ring"].as_f64().unwrap();
         let vs_eq15 = r["vs_eq15"].as_f64().unwrap();
         match method {
             "eq15" | "colloc-dodge" => {
@@ -210,5 +210,25 @@ fn compare_puts_every_route_side_by_side() {
                 assert!(r["closure_gap_in"].as_f64().unwrap().abs() < 1e-10);
             }
         }
+    }
+}
+
+#[test]
+fn compare_at_rest_reports_the_routes_that_refuse() {
+    let (code, out, err) = run(&["compare", "--rpm", "0", "--repeat", "1"]);
+    assert_eq!(code, 0, "{err}");
+    // At rest only the series and the coupled collocation apply; they agree.
+    assert!(out.contains("refused: eq15"), "{out}");
+    assert!(out.contains("refused: colloc-ring"), "{out}");
+    let v = json(&["compare", "--rpm", "0", "--repeat", "1", "--json"]);
+    let coupled = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["method"] == "colloc-coupled")
+        .collect::<Vec<_>>();
+    assert_eq!(coupled.len(), 2);
+    for r in coupled {
+        assert!(r["vs_ring"].as_f64().unwrap() < 1e-10, "{r}");
     }
 }

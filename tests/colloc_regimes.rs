@@ -199,7 +199,10 @@ fn options_out_of_range_are_typed_errors() {
         Geometry::HalfRing,
         &RouteOptions::default(),
     );
-    assert!(matches!(e, Err(FormulationError::InvalidOption { .. })));
+    assert!(matches!(
+        e,
+        Err(FormulationError::UnsupportedGeometry { .. })
+    ));
 }
 
 #[test]

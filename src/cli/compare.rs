@@ -27,28 +27,33 @@ pub const ROUTES: [(Method, bool); 8] = [
     (Method::CollocCoupled, true),
 ];
 
-/// One route's line of the comparison.
+/// One route's line of the comparison; a route that refuses these inputs (Eq. 15 at rest, say)
+/// has only `error`.
 #[derive(Debug, Clone, Serialize)]
 pub struct CompareRow {
     /// Method name.
     pub method: &'static str,
     /// Half ring (collocation routes).
     pub half_ring: bool,
+    /// The route's own typed error, when it refuses these inputs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
     /// Load-point deflection `a0 (z(0) - z_p)`, inches.
-    pub deflection_in: f64,
+    pub deflection_in: Option<f64>,
     /// Dynamic stiffness `P / (a0 (z(0) - z_p))`, lb/in.
-    pub stiffness_lb_per_in: f64,
+    pub stiffness_lb_per_in: Option<f64>,
     /// Tangential closure gap `a0 * integral(psi')`, inches.
-    pub closure_gap_in: f64,
-    /// `max |z - z_ring_closed| / max |z_ring_closed|` over the angles.
-    pub vs_ring_closed: f64,
-    /// `max |z - z_eq15| / max |z_eq15|` over the angles.
-    pub vs_eq15: f64,
+    pub closure_gap_in: Option<f64>,
+    /// `max |z - z_ring| / max |z_ring|` over the angles, against the complete ring's closed
+    /// form (its Fourier series at rest, where the closed form does not apply).
+    pub vs_ring: Option<f64>,
+    /// `max |z - z_eq15| / max |z_eq15|` over the angles, where Eq. 15 applies.
+    pub vs_eq15: Option<f64>,
     /// Subintervals of the collocation mesh.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub intervals: Option<usize>,
     /// Median time of one route (solve and evaluation at the angles), microseconds.
-    pub median_us: f64,
+    pub median_us: Option<f64>,
 }
 
 /// The whole comparison.
@@ -125,26 +130,45 @@ pub fn compare(a: &CompareArgs) -> Result<CompareReport, CliError> {
             },
         })
     };
-    let (closed, _) = run(Method::RingClosed, false)?;
-    let (eq15, _) = run(Method::Eq15, false)?;
+    let ring_reference = run(Method::RingClosed, false)
+        .or_else(|_| run(Method::RingSeries, false))?
+        .0;
+    let eq15 = run(Method::Eq15, false).ok().map(|r| r.0);
     let a0 = ring.inch_pound().radius_in;
     let p_lb = a.load_lb;
     let mid = thetas.len() / 2; // theta = 0
     let mut rows = Vec::new();
     for (method, half_ring) in ROUTES {
-        let (r, median) = run(method, half_ring)?;
-        let deflection_in = a0 * (r.z[mid] - r.z_particular);
-        rows.push(CompareRow {
-            method: method.name(),
-            half_ring,
-            deflection_in,
-            stiffness_lb_per_in: p_lb / deflection_in,
-            closure_gap_in: a0 * r.closure_gap,
-            vs_ring_closed: relative_max(&r.z, &closed.z),
-            vs_eq15: relative_max(&r.z, &eq15.z),
-            intervals: r.diagnostics.collocation.as_ref().map(|c| c.intervals),
-            median_us: median * 1e6,
-        });
+        let row = match run(method, half_ring) {
+            Ok((r, median)) => {
+                let deflection_in = a0 * (r.z[mid] - r.z_particular);
+                CompareRow {
+                    method: method.name(),
+                    half_ring,
+                    error: None,
+                    deflection_in: Some(deflection_in),
+                    stiffness_lb_per_in: Some(p_lb / deflection_in),
+                    closure_gap_in: Some(a0 * r.closure_gap),
+                    vs_ring: Some(relative_max(&r.z, &ring_reference.z)),
+                    vs_eq15: eq15.as_ref().map(|e| relative_max(&r.z, &e.z)),
+                    intervals: r.diagnostics.collocation.as_ref().map(|c| c.intervals),
+                    median_us: Some(median * 1e6),
+                }
+            }
+            Err(e) => CompareRow {
+                method: method.name(),
+                half_ring,
+                error: Some(e.to_string()),
+                deflection_in: None,
+                stiffness_lb_per_in: None,
+                closure_gap_in: None,
+                vs_ring: None,
+                vs_eq15: None,
+                intervals: None,
+                median_us: None,
+            },
+        };
+        rows.push(row);
     }
     Ok(CompareReport {
         rpm: a.rpm,
@@ -172,25 +196,36 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
         "a0 (z(0) - z_p) [in]",
         "P/w [lb/in]",
         "closure gap [in]",
-        "vs ring-closed",
+        "vs ring",
         "vs eq15",
         "mesh",
         "route + 257 evaluations [us]",
     ]);
+    let cell = |v: Option<f64>, f: &dyn Fn(f64) -> String| v.map_or("-".to_string(), f);
+    let mut refused = Vec::new();
     for r in &report.rows {
+        let name = format!(
+            "{}{}",
+            r.method,
+            if r.half_ring { " (half ring)" } else { "" }
+        );
+        if let Some(e) = &r.error {
+            // The route's message names the route already.
+            refused.push(if r.half_ring {
+                format!("{e} (half ring)")
+            } else {
+                e.clone()
+            });
+        }
         t.row(vec![
-            format!(
-                "{}{}",
-                r.method,
-                if r.half_ring { " (half ring)" } else { "" }
-            ),
-            format!("{:.6}", r.deflection_in),
-            format!("{:.3}", r.stiffness_lb_per_in),
-            format!("{:.3e}", r.closure_gap_in),
-            format!("{:.1e}", r.vs_ring_closed),
-            format!("{:.1e}", r.vs_eq15),
+            name,
+            cell(r.deflection_in, &|v| format!("{v:.6}")),
+            cell(r.stiffness_lb_per_in, &|v| format!("{v:.3}")),
+            cell(r.closure_gap_in, &|v| format!("{v:.3e}")),
+            cell(r.vs_ring, &|v| format!("{v:.1e}")),
+            cell(r.vs_eq15, &|v| format!("{v:.1e}")),
             r.intervals.map_or("-".to_string(), |n| n.to_string()),
-            format!("{:.1}", r.median_us),
+            cell(r.median_us, &|v| format!("{v:.1}")),
         ]);
     }
     writeln!(
@@ -202,8 +237,10 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
     write!(out, "{}", t.render())?;
     writeln!(
         out,
-        "\nvs X: max over the angles of |z - z_X| / max |z_X|. The complete-ring routes agree with each\nother; Eq. 15 and the Dodge closure differ from them by what Eq. 15 leaves out (MATH.md section 7)."
-    )
-    ?;
+        "\nvs X: max over the angles of |z - z_X| / max |z_X| (ring: the closed form, or the series at\nrest). The complete-ring routes agree with each other; Eq. 15 and the Dodge closure differ from\nthem by what Eq. 15 leaves out (MATH.md section 7)."
+    )?;
+    for line in refused {
+        writeln!(out, "refused: {line}")?;
+    }
     Ok(())
 }

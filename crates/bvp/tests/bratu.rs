@@ -136,7 +136,15 @@ impl OdeSystem for BratuWithJacobian {
     fn rhs(&self, _x: f64, _r: usize, z: &[f64], _p: &[f64], f: &mut [f64]) {
         f[0] = -self.0 * z[0].exp();
     }
-    fn jacobian(&self, _x: f64, _r: usize, z: &[f64], _p: &[f64], dfdz: &mut [f64], _dfdp: &mut [f64]) -> bool {
+    fn jacobian(
+        &self,
+        _x: f64,
+        _r: usize,
+        z: &[f64],
+        _p: &[f64],
+        dfdz: &mut [f64],
+        _dfdp: &mut [f64],
+    ) -> bool {
         dfdz[0] = -self.0 * z[0].exp();
         true
     }
@@ -152,7 +160,12 @@ fn bratu_conditions() -> LinearConditions {
 fn analytic_and_finite_difference_jacobians_agree() {
     let opts = SolverOptions::default().with_tolerance(1e-10).unwrap();
     let fd = solve(&problem(), &opts).unwrap();
-    let exact = Problem::new(BratuWithJacobian(LAMBDA), bratu_conditions(), Domain::interval(0.0, 1.0).unwrap()).unwrap();
+    let exact = Problem::new(
+        BratuWithJacobian(LAMBDA),
+        bratu_conditions(),
+        Domain::interval(0.0, 1.0).unwrap(),
+    )
+    .unwrap();
     let an = solve(&exact, &opts).unwrap();
     for i in 0..=10 {
         let x = i as f64 / 10.0;
@@ -168,7 +181,9 @@ fn warm_start_for_new_data_and_on_a_new_mesh() {
     let first = solve(&problem(), &opts).unwrap();
     let domain = Domain::interval(0.0, 1.0).unwrap();
     let next = Problem::new(BratuWithJacobian(2.0), bratu_conditions(), domain.clone()).unwrap();
-    let start = Start::default().from_solution(&first).mesh(Mesh::uniform(&domain, 7));
+    let start = Start::default()
+        .from_solution(&first)
+        .mesh(Mesh::uniform(&domain, 7));
     let sol = solve_from(&next, &opts, &start).unwrap();
     // lambda = 2: t solves t = 2 cosh(t / 4) (lower root), u = -2 ln(cosh((x - 1/2) t / 2) / cosh(t / 4)).
     let mut t: f64 = 2.0;

@@ -91,10 +91,23 @@ fn diagnostics_and_mesh_serialise() {
     let (prob, _) = problem();
     let sol = solve(&prob, &SolverOptions::default()).unwrap();
     let d: serde_json::Value = serde_json::to_value(sol.diagnostics()).unwrap();
-    for key in ["k", "intervals", "scaled_error_estimate", "error_estimate", "residual", "newton_iterations", "mesh_iterations", "condition_estimate", "solve_seconds"] {
+    for key in [
+        "k",
+        "intervals",
+        "scaled_error_estimate",
+        "error_estimate",
+        "residual",
+        "newton_iterations",
+        "mesh_iterations",
+        "condition_estimate",
+        "solve_seconds",
+    ] {
         assert!(d.get(key).is_some(), "missing {key}");
     }
-    assert_eq!(d["intervals"].as_u64().unwrap() as usize, sol.mesh().intervals());
+    assert_eq!(
+        d["intervals"].as_u64().unwrap() as usize,
+        sol.mesh().intervals()
+    );
     let m: serde_json::Value = serde_json::to_value(sol.mesh()).unwrap();
     let back: Mesh = serde_json::from_value(m).unwrap();
     assert_eq!(&back, sol.mesh());

@@ -97,6 +97,14 @@ pub enum FormulationError {
         /// The constraint it breaks.
         constraint: &'static str,
     },
+    /// The route has no form on this geometry (the Dodge closure is stated on two regions).
+    #[error("{route}: {reason}")]
+    UnsupportedGeometry {
+        /// The route.
+        route: &'static str,
+        /// Why.
+        reason: &'static str,
+    },
     /// The solver returned, but a derived quantity came out non-finite.
     #[error("{route}: {quantity} is not finite ({value})")]
     NonFinite {

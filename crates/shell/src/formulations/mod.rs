@@ -233,7 +233,7 @@ pub fn nearest_resonance(c: &Coefficients) -> (u32, f64) {
 /// # Errors
 /// [`FormulationError::Static`] for the Eq. 6 routes at `Omega = 0`;
 /// [`FormulationError::NotSubcritical`] for the Dodge closure at or past the critical speed, and
-/// [`FormulationError::InvalidOption`] for it on the half ring (it is stated on two regions);
+/// [`FormulationError::UnsupportedGeometry`] for it on the half ring (it is stated on two regions);
 /// [`FormulationError::Singular`] where the collocation system is singular;
 /// [`FormulationError::Solver`] for any other solver failure.
 pub fn solve_route(
@@ -268,10 +268,10 @@ pub fn solve_route(
             solve(&problem, &opts).map_err(fail)?
         }
         (Route::DodgeClosure, _) => {
-            return Err(FormulationError::InvalidOption {
-                name: "geometry",
-                value: f64::NAN,
-                constraint: "the Dodge closure is stated on two regions (no half ring)",
+            return Err(FormulationError::UnsupportedGeometry {
+                route: name,
+                reason: "the Dodge closure is stated on the two regions (-pi, 0) and (0, pi); \
+                         it has no half-ring form (drop --half-ring)",
             })
         }
         (Route::CompleteRing, Geometry::TwoRegion) => {
