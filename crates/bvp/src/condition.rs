@@ -14,8 +14,9 @@ pub(crate) fn condition_1norm(
     let mut z = vec![0.0; n];
     let mut est: f64 = 0.0;
     let mut last_j = usize::MAX;
-    // Hager's iteration usually stops after two steps; three bound its cost.
-    for _ in 0..3 {
+    // Hager's iteration usually settles in two steps (Higham, section 15.3); the safeguard
+    // below covers the cases where it has not.
+    for _ in 0..2 {
         y.copy_from_slice(&x);
         if !solve(&mut y) || y.iter().any(|v| !v.is_finite()) {
             return f64::INFINITY;
