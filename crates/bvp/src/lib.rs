@@ -70,6 +70,7 @@
 // Index loops mirror the formulas of the collocation equations (rows, columns, derivatives).
 #![allow(clippy::needless_range_loop)]
 
+mod assembly;
 mod banded;
 mod basis;
 mod condition;
