@@ -1,34 +1,9 @@
 //! The command line, run as a built binary: the JSON contract, the reference cases, bad input.
 
+mod cli_support;
+
+use cli_support::{floats, json, run};
 use serde_json::Value;
-use std::process::Command;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ringstiff"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    assert!(!out.contains("NaN") && !out.contains("null,\"z\""), "{out}");
-    serde_json::from_str(&out).expect("one JSON object")
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
 
 fn reference() -> Value {
     let text = std::fs::read_to_string(concat!(

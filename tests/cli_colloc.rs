@@ -1,35 +1,9 @@
 //! `ringstiff solve --method colloc-dodge | colloc-ring | colloc-coupled` through the built
 //! binary: the same JSON contract as the closed-form methods, plus the solver's diagnostics.
 
-use serde_json::Value;
-use std::process::Command;
+mod cli_support;
 
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ringstiff"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    assert!(!out.contains("NaN"), "{out}");
-    serde_json::from_str(&out).expect("one JSON object")
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
+use cli_support::{floats, json, run};
 
 fn relative_max(a: &[f64], b: &[f64]) -> f64 {
     let d = a

@@ -37,11 +37,10 @@ fn bench(cr: &mut Criterion) {
         group.bench_function(format!("small_lu_{n}x{n}"), |bench| {
             let mut lu = SmallLu::default();
             let mut rhs = b.clone();
-            let mut scratch = Vec::new();
             bench.iter(|| {
                 lu.factor(n, &a).expect("regular");
                 rhs.copy_from_slice(&b);
-                lu.solve_in_place(&mut rhs, nrhs, &mut scratch);
+                lu.solve_in_place(&mut rhs, nrhs);
                 rhs[0]
             })
         });

@@ -36,6 +36,7 @@ pub(crate) struct BorderedBand {
     schur: SmallLu,
     schur_mat: Vec<f64>,
     scratch: Vec<f64>,
+    ybuf: Vec<f64>,
     norm1: f64,
     prow: Vec<f64>,
     pborder: Vec<f64>,
@@ -241,11 +242,16 @@ impl BorderedBand {
                 }
             }
         }
-        let mut y: Vec<f64> = self.schur_rows.iter().map(|&r| b[r]).collect();
+        // Reused buffers: the border unknowns and the solution.
+        let mut y = std::mem::take(&mut self.ybuf);
+        y.clear();
+        y.extend(self.schur_rows.iter().map(|&r| b[r]));
         if nb > 0 {
-            self.schur.solve_in_place(&mut y, 1, &mut self.scratch);
+            self.schur.solve_in_place(&mut y, 1);
         }
-        let mut x = vec![0.0; n_band + nb];
+        let mut x = std::mem::take(&mut self.scratch);
+        x.clear();
+        x.resize(n_band + nb, 0.0);
         x[n_band..].copy_from_slice(&y);
         for j in (0..n_band).rev() {
             let p = self.pivot_row[j];
@@ -260,6 +266,8 @@ impl BorderedBand {
             x[j] = s / self.band[p * w + j - ps];
         }
         b.copy_from_slice(&x);
+        self.scratch = x;
+        self.ybuf = y;
     }
 
     /// Solve `A^T x = c` in place: `c` is indexed by unknown on entry, by row on exit.

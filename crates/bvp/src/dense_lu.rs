@@ -69,7 +69,7 @@ impl SmallLu {
     }
 
     /// Solve `A X = B` in place for the row-major `n x ncols` block `b`.
-    pub fn solve_in_place(&self, b: &mut [f64], ncols: usize, _scratch: &mut Vec<f64>) {
+    pub fn solve_in_place(&self, b: &mut [f64], ncols: usize) {
         let n = self.n;
         let b = &mut b[..n * ncols];
         for (c, &p) in self.swaps.iter().enumerate() {
@@ -154,8 +154,7 @@ mod tests {
         }
         let mut lu = SmallLu::default();
         lu.factor(3, &a).unwrap();
-        let mut s = Vec::new();
-        lu.solve_in_place(&mut b, 1, &mut s);
+        lu.solve_in_place(&mut b, 1);
         for i in 0..3 {
             assert!((b[i] - x[i]).abs() < 1e-14);
         }

@@ -156,6 +156,41 @@ impl Layout {
         self.t.samples.iter().find(|s| s.t == t)
     }
 
+    /// Component `i`'s local values `w_{s,i}`, `s < k` (`k <= 7`), on the stack.
+    fn local_values(&self, w: &[f64], i: usize) -> [f64; 8] {
+        let mut wi = [0.0; 8];
+        for (s, v) in wi.iter_mut().take(self.k()).enumerate() {
+            *v = w[s * self.n + i];
+        }
+        wi
+    }
+
+    /// `sum_s w_{s,i} J_q(t, s)` for `q = 1..=qmax`, handed to `f` (a stack buffer for the
+    /// orders met in practice, a heap one above 32).
+    fn with_integrals<R>(
+        &self,
+        w: &[f64],
+        i: usize,
+        t: f64,
+        qmax: usize,
+        f: impl FnOnce(&[f64]) -> R,
+    ) -> R {
+        let wi = self.local_values(w, i);
+        let k = self.k();
+        let mut stack = [0.0; 32];
+        let mut heap = Vec::new();
+        let ints = if qmax <= stack.len() {
+            &mut stack[..qmax]
+        } else {
+            heap.resize(qmax, 0.0);
+            &mut heap[..]
+        };
+        self.t
+            .basis
+            .integrals_of_interpolant(&wi[..k], t, qmax, ints);
+        f(ints)
+    }
+
     pub fn k(&self) -> usize {
         self.t.basis.k()
     }
@@ -183,22 +218,13 @@ impl Layout {
     pub fn partial_integral(&self, t: f64, h: f64, z: &[f64], w: &[f64], i: usize) -> f64 {
         let m = self.orders[i];
         let off = self.offsets[i];
-        let k = self.k();
         let mut v = 0.0;
         let mut f = 1.0;
         for p in 0..m {
             f *= h * t / (p + 1) as f64;
             v += z[off + p] * f;
         }
-        let mut wi = [0.0; 16];
-        for s in 0..k {
-            wi[s] = w[s * self.n + i];
-        }
-        let mut ints = vec![0.0; m + 1];
-        self.t
-            .basis
-            .integrals_of_interpolant(&wi[..k], t, m + 1, &mut ints);
-        v + h.powi(m as i32 + 1) * ints[m]
+        v + h.powi(m as i32 + 1) * self.with_integrals(w, i, t, m + 1, |ints| ints[m])
     }
 
     /// [`state_at`](Self::state_at) from a table.
@@ -232,30 +258,20 @@ impl Layout {
     /// The state at `t` in a subinterval of length `h` from its left state `z` and local
     /// unknowns `w` (`w[s * n + i]`), for every component and derivative `j < m_i`.
     pub fn state_at(&self, t: f64, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
-        let k = self.k();
-        let mut wi = [0.0; 16];
-        let mut ints = [0.0; 32];
         for (i, &m) in self.orders.iter().enumerate() {
             let off = self.offsets[i];
-            for s in 0..k {
-                wi[s] = w[s * self.n + i];
-            }
-            let ints = if m <= ints.len() {
-                &mut ints[..m]
-            } else {
-                &mut vec![0.0; m][..]
-            };
-            self.t.basis.integrals_of_interpolant(&wi[..k], t, m, ints);
-            for j in 0..m {
-                let mut v = 0.0;
-                let mut hp = 1.0;
-                for p in 0..(m - j) {
-                    v += z[off + j + p] * hp;
-                    hp *= h * t / (p + 1) as f64;
+            self.with_integrals(w, i, t, m, |ints| {
+                for j in 0..m {
+                    let mut v = 0.0;
+                    let mut hp = 1.0;
+                    for p in 0..(m - j) {
+                        v += z[off + j + p] * hp;
+                        hp *= h * t / (p + 1) as f64;
+                    }
+                    let q = m - j;
+                    out[off + j] = v + h.powi(q as i32) * ints[q - 1];
                 }
-                let q = m - j;
-                out[off + j] = v + h.powi(q as i32) * ints[q - 1];
-            }
+            });
         }
     }
 
@@ -273,21 +289,9 @@ impl Layout {
                 hp *= h * t / (p + 1) as f64;
             }
             let q = m - d;
-            let mut wi = [0.0; 16];
-            for s in 0..k {
-                wi[s] = w[s * self.n + i];
-            }
-            let mut ints = vec![0.0; q];
-            self.t
-                .basis
-                .integrals_of_interpolant(&wi[..k], t, q, &mut ints);
-            v + h.powi(q as i32) * ints[q - 1]
+            v + h.powi(q as i32) * self.with_integrals(w, i, t, q, |ints| ints[q - 1])
         } else if d == m {
-            let mut wi = [0.0; 16];
-            for s in 0..k {
-                wi[s] = w[s * self.n + i];
-            }
-            self.t.basis.interpolate(&wi[..k], t)
+            self.t.basis.interpolate(&self.local_values(w, i)[..k], t)
         } else {
             let e = d - m;
             let acc: f64 = (0..k)

@@ -15,12 +15,15 @@
 //! Collocation at `k` Gauss–Legendre points per subinterval (`1 <= k <= 7`), collocating each
 //! equation at its own order without reduction to a first-order system, as in COLSYS/COLNEW
 //! (Ascher, Christiansen and Russell). The solution is a piecewise polynomial of degree
-//! `k + m_i - 1`; its error is `O(h^(k + m_i - j))` in `u_i^(j)` and `O(h^(2k))` at mesh points.
-//! Local unknowns are condensed per subinterval, leaving a sparse block system in the mesh
-//! states that is factored by faer's sparse LU with partial pivoting; the symbolic analysis is
-//! reused across Newton steps on a mesh. Newton is damped with Deuflhard's affine-invariant
+//! `k + m_i - 1`; its error is `O(h^(k + m_i - j))` in `u_i^(j)` between mesh points and
+//! `O(h^(2k))` at them. Local unknowns are condensed per subinterval, leaving a banded block
+//! system in the mesh states, bordered by the parameters and by copies of the end values that
+//! non-separated conditions need; it is factored by band LU with partial pivoting (default,
+//! [`LinearSolver::Banded`]) or by faer's sparse LU ([`LinearSolver::SparseLu`], whose symbolic
+//! analysis is reused across Newton steps on a mesh). Newton is damped with Deuflhard's affine-invariant
 //! monotonicity test; a problem declared linear is solved in one step. The error is estimated by
-//! mesh halving, per component and derivative, and the mesh is chosen by equidistributing it.
+//! mesh halving, per component and derivative (or only those in [`SolverOptions::controlled`]), and
+//! the mesh is chosen by equidistributing it.
 //!
 //! ## Main types
 //! - [`OdeSystem`] (or [`FnSystem`] for closures): orders, `f`, optional Jacobian.

@@ -55,7 +55,6 @@ pub(crate) struct Scratch {
     fd: Vec<f64>,
     wmat: Vec<f64>,
     rhs: Vec<f64>,
-    lu_tmp: Vec<f64>,
     hp: Vec<f64>,
     hf: Vec<f64>,
     e: Vec<f64>,
@@ -314,7 +313,7 @@ pub(crate) fn linearize<S: OdeSystem>(
             intervals: 0,
         });
     }
-    block.lu.solve_in_place(&mut xyphi, stride, &mut sc.lu_tmp);
+    block.lu.solve_in_place(&mut xyphi, stride);
     block.xyphi = xyphi;
 
     // Gamma = T - B X, Pi = B Y, crhs = -E - B phi.
@@ -376,7 +375,7 @@ pub(crate) fn refresh_residual<S: OdeSystem>(
     let mstar = lay.mstar;
     let stride = mstar + lay.np + 1;
     let mut rhs = std::mem::take(&mut sc.rhs);
-    block.lu.solve_in_place(&mut rhs, 1, &mut sc.lu_tmp);
+    block.lu.solve_in_place(&mut rhs, 1);
     for (row, v) in rhs.iter().enumerate() {
         block.xyphi[row * stride + stride - 1] = *v;
     }
