@@ -8,7 +8,7 @@
 
 use bvp::{solve, Domain, Problem};
 use criterion::{criterion_group, criterion_main, Criterion};
-use shell::formulations::{
+use formulations::{
     complete_ring, coupled, dodge, eq6_scale, solve_route, Eq5, Eq6, Geometry, Modes, Route,
     RouteOptions,
 };

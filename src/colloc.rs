@@ -1,5 +1,5 @@
 //! The collocation routes behind `ringstiff solve --method colloc-dodge | colloc-ring |
-//! colloc-coupled`: the boundary-value formulations of `shell::formulations` solved by `bvp`.
+//! colloc-coupled`: the boundary-value formulations of `formulations` solved by `bvp`.
 //!
 //! | method | formulation |
 //! |---|---|
@@ -8,17 +8,17 @@
 //! | `colloc-coupled` | Eq. 5 (`z`, `psi`), jumps and periodicity: the complete ring, also at rest |
 //!
 //! `--half-ring` solves the complete-ring routes on `[0, pi]` by symmetry; `--tol` and `--k` set
-//! the solver's tolerance (relative to the deflection, see `shell::formulations`) and Gauss
+//! the solver's tolerance (relative to the deflection, see `formulations`) and Gauss
 //! points. The roots reported for every collocation route are the companion-matrix eigensolver's
-//! (`shell::formulations::Modes`), not the cubic formula's, when the cubic is subcritical.
+//! (`formulations::Modes`), not the cubic formula's, when the cubic is subcritical.
 
 use analytic::CubicRoots;
-use num_complex::Complex64;
-use serde::Serialize;
-use shell::formulations::{
+use formulations::{
     nearest_resonance, solve_route, FormulationError, Geometry, Modes, Route,
     RouteOptions as SolverSettings,
 };
+use num_complex::Complex64;
+use serde::Serialize;
 use shell::Coefficients;
 
 /// The collocation solver's report, flattened into the route's `diagnostics`.

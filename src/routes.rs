@@ -51,8 +51,8 @@ impl Method {
     }
 
     /// The boundary-value formulation of a collocation method.
-    pub fn collocation_route(self) -> Option<shell::formulations::Route> {
-        use shell::formulations::Route;
+    pub fn collocation_route(self) -> Option<formulations::Route> {
+        use formulations::Route;
         match self {
             Method::CollocDodge => Some(Route::DodgeClosure),
             Method::CollocRing => Some(Route::CompleteRing),
@@ -174,7 +174,7 @@ pub enum RouteError {
     Analytic(#[from] AnalyticError),
     /// A collocation route failed (regime, singular system, solver).
     #[error(transparent)]
-    Formulation(#[from] shell::formulations::FormulationError),
+    Formulation(#[from] formulations::FormulationError),
     /// An angle is not finite.
     #[error("theta[{index}] = {value}: must be finite")]
     Theta {

@@ -7,8 +7,8 @@
 mod colloc_support;
 
 use colloc_support::*;
+use formulations::{Geometry, Route};
 use proptest::prelude::*;
-use shell::formulations::{Geometry, Route};
 use shell::{critical_wbar2, Groups};
 
 /// A subcritical case: `alpha^2` in `[1e-5, 1e-4]`, `kbar` log-uniform in `[0.01, 4]`, speed

@@ -10,8 +10,8 @@ mod colloc_support;
 
 use analytic::{Eq15, RingClosed};
 use colloc_support::*;
+use formulations::{Geometry, Route};
 use serde_json::Value;
-use shell::formulations::{Geometry, Route};
 use shell::{Load, Model, Ring, Speed};
 
 struct Case {
@@ -164,7 +164,7 @@ fn half_ring_and_two_region_forms_agree() {
 #[test]
 fn eq6_routes_meet_all_six_jumps_and_the_dodge_route_only_four() {
     let c = coefficients(3.121e-5, 4.068e-5, 0.04146, -1.0);
-    let jump = |s: &shell::formulations::RingSolution, k| {
+    let jump = |s: &formulations::RingSolution, k| {
         s.z_derivative_on(0.0, k, true) - s.z_derivative_on(0.0, k, false)
     };
     let ring = solve(&c, Route::CompleteRing, Geometry::TwoRegion);

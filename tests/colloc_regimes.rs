@@ -5,7 +5,7 @@ mod colloc_support;
 
 use bvp::{Domain, Problem, SolverOptions};
 use colloc_support::*;
-use shell::formulations::{
+use formulations::{
     deflection_scale, dodge, eq6_scale, solve_route, Eq6, FormulationError, Geometry, Modes, Route,
     RouteOptions,
 };

@@ -264,7 +264,7 @@ pub fn render(r: &SolveReport<'_>) -> String {
         s += &format!(
             "collocation ({}, k = {}, tol {}): {} subintervals, {} mesh passes, {} Newton steps, \
              scaled error estimate {}, condition estimate {}\n",
-            if c.geometry == shell::formulations::Geometry::HalfRing {
+            if c.geometry == formulations::Geometry::HalfRing {
                 "half ring"
             } else {
                 "two regions"

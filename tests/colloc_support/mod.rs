@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use analytic::{Eq15, RingClosed, RingSeries};
-use shell::formulations::{solve_route, Geometry, RingSolution, Route, RouteOptions};
+use formulations::{solve_route, Geometry, RingSolution, Route, RouteOptions};
 use shell::{Coefficients, Groups};
 use std::f64::consts::PI;
 

@@ -49,7 +49,6 @@
 
 mod coefficients;
 mod error;
-pub mod formulations;
 mod groups;
 mod regime;
 mod ring;

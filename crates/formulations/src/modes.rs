@@ -10,11 +10,11 @@
 //! polynomial `L_j(q) = prod_{k != j} (q - q_k) / (q_j - q_k)`, since `sum_r W[j][r] q_i^r =
 //! L_j(q_i) = delta_ij`.
 
-use super::error::FormulationError;
-use crate::coefficients::Coefficients;
-use crate::regime::Regime;
+use crate::error::FormulationError;
 use faer::Mat;
 use num_complex::Complex64;
+use shell::Coefficients;
+use shell::Regime;
 
 /// The six roots of `P6(q) = q^6 + H1 q^4 + H2 q^2 - H3` (Eq. 9) in the subcritical regime,
 /// grouped as the Dodge closure needs them, with the rows of the inverse Vandermonde matrix.
@@ -239,7 +239,7 @@ fn lagrange_row(q: &[Complex64; 6], j: usize) -> [Complex64; 6] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::groups::Groups;
+    use shell::Groups;
 
     #[test]
     fn rows_invert_the_vandermonde_matrix() {

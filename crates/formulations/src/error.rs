@@ -1,7 +1,7 @@
 //! The typed error of the collocation routes.
 
-use crate::regime::Regime;
 use bvp::BvpError;
+use shell::Regime;
 
 /// Why a collocation route could not give an answer. Never a NaN: every input outside a route's
 /// range, and every failure of the solver, gives one of these.

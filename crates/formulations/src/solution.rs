@@ -1,13 +1,13 @@
 //! The answer of a route: `z` and `psi` anywhere around the ring, the closure gap, a report.
 
-use super::error::FormulationError;
-use super::modes::Modes;
-use super::{nearest_resonance, Geometry, Route};
-use crate::coefficients::Coefficients;
-use crate::ring::Model;
-use crate::units::M_PER_IN;
+use crate::error::FormulationError;
+use crate::modes::Modes;
+use crate::{nearest_resonance, Geometry, Route};
 use bvp::{Diagnostics, Solution};
 use serde::Serialize;
+use shell::units::M_PER_IN;
+use shell::Coefficients;
+use shell::Model;
 use std::f64::consts::PI;
 
 /// A solved route: the collocation solution with the quantities derived from it.
@@ -111,7 +111,7 @@ impl RingSolution {
     }
 
     /// The stretch `L` of the solver's variable `x = L theta1` (1 for [`Route::Coupled`],
-    /// [`super::eq6_scale`] for the Eq. 6 routes).
+    /// [`crate::eq6_scale`] for the Eq. 6 routes).
     pub fn scale(&self) -> f64 {
         self.scale
     }
@@ -320,7 +320,7 @@ impl Physical {
         let p = model.load.newtons();
         let deflection_m = a0 * s.load_point_deflection();
         let stiffness_n_per_m = p / deflection_m;
-        let per = crate::units::N_M_PER_LB_IN;
+        let per = shell::units::N_M_PER_LB_IN;
         Self {
             load_n: p,
             deflection_m,

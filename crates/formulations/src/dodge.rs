@@ -1,10 +1,10 @@
 //! The Dodge closure: the twelve conditions on Eq. 6 whose solution is Eq. 15.
 
-use super::complete_ring::{collect, jump, periodic};
-use super::modes::Modes;
-use crate::coefficients::Coefficients;
+use crate::complete_ring::{collect, jump, periodic};
+use crate::modes::Modes;
 use bvp::{Endpoint, LinearConditions, Term};
 use num_complex::Complex64;
+use shell::Coefficients;
 
 /// The twelve conditions of the Dodge closure on `[-pi, 0, pi]` (MATH.md section 5), whose
 /// solution of Eq. 6 is Eq. 15 (with the constants of Eq. 14):
@@ -30,7 +30,7 @@ use num_complex::Complex64;
 /// not hold. Each complex condition on a conjugate pair is its real and imaginary part, two real
 /// rows; rows are scaled to unit largest coefficient.
 ///
-/// `scale` is the stretch `L` of the angle ([`super::Eq6::with_scale`]): in `x = L theta1` the
+/// `scale` is the stretch `L` of the angle ([`crate::Eq6::with_scale`]): in `x = L theta1` the
 /// jump of `z_x'''` is `2 P* / L^3` and the modal rows act on `z^(r) = L^r z_x^(r)`.
 pub fn conditions(c: &Coefficients, modes: &Modes, scale: f64) -> LinearConditions {
     build(c, modes, scale, Endpoint::end(1), Endpoint::start(0))

@@ -1,8 +1,8 @@
 //! The complete ring as Eq. 6: the six jumps at the load and periodicity (two regions), or the
 //! even half ring `[0, pi]`.
 
-use crate::coefficients::Coefficients;
 use bvp::{Endpoint, LinearConditions, OdeSystem, Term};
+use shell::Coefficients;
 
 /// Eq. 6, `z^VI + H1 z^IV + H2 z'' - H3 z = -H4`, as a `bvp` system: one component of order 6,
 /// `z^VI = -H1 z^IV - H2 z'' + H3 z - H4`, linear, with its exact Jacobian.
@@ -13,7 +13,7 @@ use bvp::{Endpoint, LinearConditions, OdeSystem, Term};
 ///
 /// ```
 /// use bvp::OdeSystem;
-/// use shell::{formulations::Eq6, Coefficients, Groups};
+/// use formulations::Eq6; use shell::{Coefficients, Groups};
 /// let c = Coefficients::new(&Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0)?);
 /// let eq6 = Eq6::with_scale(&c, 1.0);
 /// // The particular solution z_p = H4/H3 (Eq. 8) makes the right-hand side vanish.

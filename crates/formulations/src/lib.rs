@@ -40,7 +40,7 @@
 //!
 //! ## Example
 //! ```
-//! use shell::formulations::{solve_route, Geometry, Route, RouteOptions};
+//! use formulations::{solve_route, Geometry, Route, RouteOptions};
 //! use shell::{Coefficients, Groups};
 //!
 //! let c = Coefficients::new(&Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0)?);
@@ -73,10 +73,10 @@ pub use error::FormulationError;
 pub use modes::Modes;
 pub use solution::{Physical, RingSolution, RouteReport};
 
-use crate::coefficients::Coefficients;
-use crate::regime::Regime;
 use bvp::{solve, BvpError, Domain, Problem, Singularity, SolverOptions};
 use serde::Serialize;
+use shell::Coefficients;
+use shell::Regime;
 use std::f64::consts::PI;
 
 /// Which boundary-value problem to solve.

@@ -1,8 +1,8 @@
 //! The complete ring as the coupled Eq. 5 (mixed orders 4 and 2), regular at `Omega = 0`.
 
-use super::complete_ring::{collect, fixed, jump, periodic};
-use crate::coefficients::Coefficients;
+use crate::complete_ring::{collect, fixed, jump, periodic};
 use bvp::{Endpoint, LinearConditions, OdeSystem, Term};
+use shell::Coefficients;
 
 /// Eq. 5 (corrected, MATH.md section 2) away from the load, as a `bvp` system with components
 /// `z` (order 4) and `psi` (order 2), state `(z, z', z'', z''', psi, psi')`:
@@ -20,7 +20,7 @@ use bvp::{Endpoint, LinearConditions, OdeSystem, Term};
 ///
 /// ```
 /// use bvp::OdeSystem;
-/// use shell::{formulations::Eq5, Coefficients, Groups};
+/// use formulations::Eq5; use shell::{Coefficients, Groups};
 /// let c = Coefficients::new(&Groups::new(3.121e-5, 0.0, 0.04146, -1.0)?);
 /// let eq5 = Eq5::with_gauge(&c);
 /// assert_eq!(eq5.orders(), &[4, 2]);
