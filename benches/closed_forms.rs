@@ -19,7 +19,7 @@ fn closed_forms(cr: &mut Criterion) {
         b.iter(|| Coefficients::new(black_box(&groups)))
     });
     g.bench_function("roots", |b| {
-        b.iter(|| CubicRoots::new(black_box(&c)).unwrap())
+        b.iter(|| CubicRoots::new(black_box(&c), shell::Method::Eq15).unwrap())
     });
     g.bench_function("eq15/new", |b| b.iter(|| Eq15::new(black_box(&c)).unwrap()));
     let e = Eq15::new(&c).unwrap();

@@ -9,8 +9,8 @@
 use bvp::{solve, Domain, Problem};
 use criterion::{criterion_group, criterion_main, Criterion};
 use formulations::{
-    complete_ring, coupled, dodge, eq6_scale, solve_route, Eq5, Eq6, Geometry, Modes, Route,
-    RouteOptions,
+    complete_ring, coupled, dodge, eq6_scale, CollocationOptions, Eq5, Eq6, Formulation as Route,
+    Geometry, Modes,
 };
 use shell::{Coefficients, Groups};
 use std::f64::consts::PI;
@@ -19,7 +19,7 @@ use std::time::Duration;
 
 fn routes(cr: &mut Criterion) {
     let c = Coefficients::new(&Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0).expect("valid"));
-    let opts = RouteOptions::with_tolerance(1e-10).expect("valid");
+    let opts = CollocationOptions::with_tolerance(1e-10).expect("valid");
     let mut g = cr.benchmark_group("routes");
     for (name, route, geometry) in [
         (
@@ -48,15 +48,16 @@ fn routes(cr: &mut Criterion) {
             Geometry::TwoRegion,
         ),
     ] {
-        let s = solve_route(&c, route, geometry, &opts).expect("solves");
-        let d = s.diagnostics();
+        let opts = opts.on(geometry);
+        let s = formulations::solve(&c, route, &opts).expect("solves");
+        let d = s.solver_diagnostics();
         eprintln!(
             "{name}: {} subintervals, {} mesh passes, scaled error estimate {:.2e}",
             d.intervals, d.mesh_iterations, d.scaled_error_estimate
         );
         g.bench_function(name, |b| {
             b.iter(|| {
-                solve_route(black_box(&c), route, geometry, &opts)
+                formulations::solve(black_box(&c), route, &opts)
                     .expect("solves")
                     .closure_gap()
             })

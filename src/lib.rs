@@ -1,28 +1,33 @@
 //! # ringstiff: verification studies of Dodge's (1965) rotating-ring tire model
 //!
-//! The root package: the solution [`routes`] shared by every study, and the command line
-//! ([`cli`]) with its output formats ([`output`]). The model is in the `shell` crate, the closed
-//! forms in `analytic`.
+//! The root package: the [`methods`] shared by every study (one [`methods::Method`] enum, one
+//! [`methods::MethodOptions`], one entry point [`methods::solve_method`] giving a
+//! [`shell::Response`], one [`methods::MethodResult`]), and the command line ([`cli`]) with
+//! its output formats ([`output`]). The model is in the `shell` crate; its two peers are the
+//! closed forms (`analytic`) and the collocation formulations (`formulations`), which never see
+//! each other.
 //!
-//! - [`routes::run_route`] solves the ring for a [`routes::Method`] (`eq15`, `ring-closed`,
-//!   `ring-series`) at a set of angles and returns a [`routes::RouteResult`] (z, psi, roots,
+//! - [`methods::run_method`] solves the ring by any method at a set of angles and returns a
+//!   [`methods::MethodResult`] (z, psi, the load-point value, roots where the method used them,
 //!   closure gap, diagnostics).
 //! - `ringstiff solve` is the scripting contract (`--json`); `ringstiff table1` compares the
-//!   paper's Table 1 with Eq. 15 and the complete ring.
+//!   paper's Table 1 with Eq. 15 and the complete ring; `ringstiff compare` puts every method
+//!   side by side.
 //!
 //! ## Example
 //! ```
-//! use ringstiff::routes::{run_route, Method, RouteOptions};
+//! use ringstiff::methods::{run_method, Method, MethodOptions};
 //! use shell::Groups;
 //!
 //! let g = Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0)?;
-//! let r = run_route(Method::RingClosed, &g, &[0.0, 3.14], &RouteOptions::default())?;
-//! assert!((r.z[0] + 0.0030143207106972879).abs() < 1e-15);
+//! let (_, r) = run_method(Method::RingClosed, &g, &[3.14], &MethodOptions::DEFAULT, 1)?;
+//! assert!((r.z_load + 0.0030143207106972879).abs() < 1e-15);
 //! assert!(r.closure_gap.abs() < 1e-12);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod cli;
-pub mod colloc;
+pub mod methods;
 pub mod output;
-pub mod routes;

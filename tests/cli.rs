@@ -5,15 +5,6 @@ mod cli_support;
 use cli_support::{floats, json, run};
 use serde_json::Value;
 
-fn reference() -> Value {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/data/reference/dodge-public-cases.json"
-    ))
-    .unwrap();
-    serde_json::from_str(&text).unwrap()
-}
-
 #[test]
 fn no_arguments_prints_the_default_table() {
     let (code, out, err) = run(&[]);
@@ -38,7 +29,14 @@ fn solve_json_has_the_contract_fields() {
         for key in ["alpha2", "wbar2", "kbar", "pstar"] {
             assert!(v["groups"][key].is_number(), "{key}");
         }
-        assert!(v["roots"]["b1"].is_number());
+        // The roots the method used: the cubic formula's for the closed forms, none for the
+        // series.
+        assert_eq!(
+            v["roots"]["b1"].is_number(),
+            method != "ring-series",
+            "{method}"
+        );
+        assert_eq!(floats(&v["psi"]).len(), theta.len());
         assert!(v["diagnostics"]["solve_seconds"].as_f64().unwrap() >= 0.0);
         assert_eq!(v["diagnostics"]["repeats"], 3);
         let p = &v["physical"];
@@ -69,31 +67,26 @@ fn eq15_closure_gap_through_the_cli() {
 
 #[test]
 fn groups_input_reproduces_the_reference_cases() {
-    let r = reference();
-    for case in r["cases"].as_array().unwrap() {
-        let s = |k: &str| case[k].as_str().unwrap().to_string();
-        let theta: Vec<String> = case["theta"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|t| t.as_str().unwrap().to_string())
-            .collect();
+    for case in shell::reference::public_cases().expect("the reference data") {
+        let g = &case.groups;
+        let f = |x: f64| x.to_string();
+        let theta: Vec<String> = case.theta.iter().map(|&t| f(t)).collect();
         let theta = theta.join(",");
-        for (method, key) in [
-            ("eq15", "z_eq15"),
-            ("ring-closed", "z_complete_ring"),
-            ("ring-series", "z_complete_ring"),
+        for (method, want) in [
+            ("eq15", &case.z_eq15),
+            ("ring-closed", &case.z_complete_ring),
+            ("ring-series", &case.z_complete_ring),
         ] {
             let v = json(&[
                 "solve",
                 "--alpha2",
-                &s("alpha2"),
+                &f(g.alpha2()),
                 "--wbar2",
-                &s("wbar2"),
+                &f(g.wbar2()),
                 "--kbar",
-                &s("kbar"),
+                &f(g.kbar()),
                 "--pstar",
-                &s("pstar"),
+                &f(g.pstar()),
                 "--theta",
                 &theta,
                 "--method",
@@ -101,16 +94,10 @@ fn groups_input_reproduces_the_reference_cases() {
                 "--json",
             ]);
             assert!(v.get("physical").is_none());
-            let want: Vec<f64> = case[key]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|x| x.as_str().unwrap().parse().unwrap())
-                .collect();
-            for (z, w) in floats(&v["z"]).iter().zip(&want) {
+            for (z, w) in floats(&v["z"]).iter().zip(want) {
                 assert!((z - w).abs() <= 1e-12 * w.abs(), "{method}: {z} vs {w}");
             }
-            let zp: f64 = s("z_particular").parse().unwrap();
+            let zp = case.z_particular;
             assert!((v["z_particular"].as_f64().unwrap() - zp).abs() <= 1e-12 * zp);
         }
     }

@@ -5,14 +5,7 @@ mod cli_support;
 
 use cli_support::{floats, json, run};
 
-fn relative_max(a: &[f64], b: &[f64]) -> f64 {
-    let d = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
-    d / b.iter().map(|y| y.abs()).fold(0.0, f64::max)
-}
+use shell::agreement as relative_max;
 
 #[test]
 fn collocation_methods_keep_the_json_contract() {
@@ -39,8 +32,15 @@ fn collocation_methods_keep_the_json_contract() {
         for key in ["alpha2", "wbar2", "kbar", "pstar"] {
             assert!(v["groups"][key].is_number(), "{key}");
         }
-        // The eigensolver's roots, in the cubic's notation, match the cubic formula's.
+        // The Dodge closure reports the eigensolver's roots, in the cubic's notation, and they
+        // match the cubic formula's; the complete-ring collocation uses no roots.
+        if method != "colloc-dodge" {
+            assert!(v["roots"].is_null(), "{method}");
+        }
         for key in ["b1", "a2", "b2", "q1", "q2_re", "q2_im"] {
+            if method != "colloc-dodge" {
+                break;
+            }
             let (a, b) = (
                 v["roots"][key].as_f64().unwrap(),
                 closed["roots"][key].as_f64().unwrap(),
@@ -53,18 +53,27 @@ fn collocation_methods_keep_the_json_contract() {
         let d = &v["diagnostics"];
         assert!(d["solve_seconds"].as_f64().unwrap() > 0.0);
         assert_eq!(d["repeats"], 3);
+        // The solver's own diagnostics, carried whole.
+        let solver = &d["solver"];
         for key in ["intervals", "mesh_iterations", "newton_iterations", "k"] {
-            assert!(d[key].as_u64().unwrap() > 0, "{method}: {key}");
+            assert!(solver[key].as_u64().unwrap() > 0, "{method}: {key}");
         }
         for key in [
             "scaled_error_estimate",
-            "error_estimate_z",
             "condition_estimate",
-            "tol",
+            "atol",
+            "rtol",
         ] {
-            assert!(d[key].as_f64().unwrap().is_finite(), "{method}: {key}");
+            assert!(solver[key].as_f64().unwrap().is_finite(), "{method}: {key}");
         }
-        assert!(d["scaled_error_estimate"].as_f64().unwrap() <= 1.0);
+        assert!(solver["error_estimate"][0][0].as_f64().unwrap().is_finite());
+        assert!(d["tol"].as_f64().unwrap().is_finite());
+        assert!(solver["scaled_error_estimate"].as_f64().unwrap() <= 1.0);
+        // The solve's time includes the solver's.
+        assert!(d["solve_seconds"].as_f64().unwrap() > 0.0);
+        // The load-point value is on the result, not appended to the angles.
+        assert_eq!(floats(&v["z"]).len(), theta.len());
+        assert!((v["z_load"].as_f64().unwrap() - closed["z_load"].as_f64().unwrap()).abs() < 1e-3);
         assert_eq!(d["geometry"], if half { "half-ring" } else { "two-region" });
         // MATH.md section 8: 0.0207 in (Eq. 15) and 0.0194 in (complete ring) per lb at 400 rpm.
         let defl = v["physical"]["load_point_deflection_in"].as_f64().unwrap();
@@ -111,9 +120,9 @@ fn tol_and_k_reach_the_solver() {
         "4",
         "--json",
     ]);
-    assert_eq!(v["diagnostics"]["k"], 4);
+    assert_eq!(v["diagnostics"]["solver"]["k"], 4);
     assert_eq!(v["diagnostics"]["tol"], 1e-6);
-    let coarse = v["diagnostics"]["intervals"].as_u64().unwrap();
+    let coarse = v["diagnostics"]["solver"]["intervals"].as_u64().unwrap();
     let v = json(&[
         "solve",
         "--method",
@@ -125,7 +134,7 @@ fn tol_and_k_reach_the_solver() {
         "4",
         "--json",
     ]);
-    assert!(v["diagnostics"]["intervals"].as_u64().unwrap() > coarse);
+    assert!(v["diagnostics"]["solver"]["intervals"].as_u64().unwrap() > coarse);
     let (code, _, err) = run(&["solve", "--method", "colloc-ring", "--tol", "0"]);
     assert_ne!(code, 0);
     assert!(err.contains("tol"), "{err}");

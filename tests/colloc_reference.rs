@@ -10,67 +10,38 @@ mod colloc_support;
 
 use analytic::{Eq15, RingClosed};
 use colloc_support::*;
-use formulations::{Geometry, Route};
-use serde_json::Value;
-use shell::{Load, Model, Ring, Speed};
+use formulations::Geometry;
+use ringstiff::methods::{evaluate, Method, Solved};
+use ringstiff::output::report::PhysicalReport;
+use shell::reference::public_cases;
+use shell::{Coefficients, Load, LoadSide, Model, Response, Ring, Speed};
 
-struct Case {
-    alpha2: f64,
-    wbar2: f64,
-    kbar: f64,
-    pstar: f64,
-    theta: Vec<f64>,
-    z_ring: Vec<f64>,
-    z_eq15: Vec<f64>,
-}
-
-fn cases() -> Vec<Case> {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/data/reference/dodge-public-cases.json"
-    ))
-    .unwrap();
-    let v: Value = serde_json::from_str(&text).unwrap();
-    let num = |x: &Value| x.as_str().unwrap().parse::<f64>().unwrap();
-    let list = |x: &Value| x.as_array().unwrap().iter().map(num).collect::<Vec<_>>();
-    v["cases"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|c| Case {
-            alpha2: num(&c["alpha2"]),
-            wbar2: num(&c["wbar2"]),
-            kbar: num(&c["kbar"]),
-            pstar: num(&c["pstar"]),
-            theta: list(&c["theta"]),
-            z_ring: list(&c["z_complete_ring"]),
-            z_eq15: list(&c["z_eq15"]),
-        })
-        .collect()
+fn cases() -> Vec<shell::reference::PublicCase> {
+    public_cases().expect("the reference data")
 }
 
 #[test]
 fn colloc_dodge_reproduces_eq15_on_the_public_cases() {
     let t = thetas();
     for case in cases() {
-        let c = coefficients(case.alpha2, case.wbar2, case.kbar, case.pstar);
-        let s = solve(&c, Route::DodgeClosure, Geometry::TwoRegion);
+        let c = Coefficients::new(&case.groups);
+        let s = collocation(&c, Method::CollocDodge, Geometry::TwoRegion);
         let z = z_of(&s, &t);
-        let rel = relative_max(&z, &eq15(&c, &t));
+        let rel = agreement(&z, &eq15(&c, &t));
         assert!(
             rel < DODGE_AGREEMENT,
             "wbar2 {}: colloc-dodge vs eq15 {rel:e}",
-            case.wbar2
+            case.groups.wbar2()
         );
         // And the 40-digit reference values.
         let at = z_of(&s, &case.theta);
-        let rel = relative_max(&at, &case.z_eq15);
+        let rel = agreement(&at, &case.z_eq15);
         assert!(
             rel < DODGE_AGREEMENT,
             "wbar2 {}: vs reference {rel:e}",
-            case.wbar2
+            case.groups.wbar2()
         );
-        // The closure gap is Eq. 15's (MATH.md section 7), by the same formula on the solver's
+        // The closure gap is Eq. 15's (docs/MATH.md section 7), by the same formula on the solver's
         // integral of z and z'''(pi); the direct integral of psi' agrees with it.
         let gap = Eq15::new(&c).unwrap().closure_gap();
         assert!(
@@ -93,30 +64,30 @@ fn colloc_dodge_reproduces_eq15_on_the_public_cases() {
 fn complete_ring_routes_agree_with_the_closed_form_and_the_series() {
     let t = thetas();
     for case in cases() {
-        let c = coefficients(case.alpha2, case.wbar2, case.kbar, case.pstar);
+        let c = Coefficients::new(&case.groups);
         let (z_closed, psi_closed) = ring_closed(&c, &t);
         let (z_series, psi_series) = ring_series(&c, &t);
-        assert!(relative_max(&z_series, &z_closed) < RING_AGREEMENT);
-        assert!(relative_max(&psi_series, &psi_closed) < RING_AGREEMENT);
-        for (route, geometry) in RING_ROUTES {
-            let s = solve(&c, route, geometry);
+        assert!(agreement(&z_series, &z_closed) < RING_AGREEMENT);
+        assert!(agreement(&psi_series, &psi_closed) < RING_AGREEMENT);
+        for (route, geometry) in ring_collocation() {
+            let s = collocation(&c, route, geometry);
             let z = z_of(&s, &t);
             let psi = psi_of(&s, &t);
-            let tag = format!("wbar2 {} {route:?} {geometry:?}", case.wbar2);
+            let tag = format!("wbar2 {} {route:?} {geometry:?}", case.groups.wbar2());
             for (name, reference) in [("ring-closed", &z_closed), ("ring-series", &z_series)] {
-                let rel = relative_max(&z, reference);
+                let rel = agreement(&z, reference);
                 assert!(rel < RING_AGREEMENT, "{tag}: z vs {name} {rel:e}");
             }
             // psi is the solution's own component for Eq. 5; for Eq. 6 it is integrated from z
             // (the first of Eqs. 5), which carries z's error times about pi A2/A3 ~ 3.
-            let rel = relative_max(&psi, &psi_closed);
-            let allowed = if route == Route::Coupled {
+            let rel = agreement(&psi, &psi_closed);
+            let allowed = if route == Method::CollocCoupled {
                 RING_AGREEMENT
             } else {
                 PSI_FROM_Z_AGREEMENT
             };
             assert!(rel < allowed, "{tag}: psi vs ring-closed {rel:e}");
-            let rel = relative_max(&z_of(&s, &case.theta), &case.z_ring);
+            let rel = agreement(&z_of(&s, &case.theta), &case.z_complete_ring);
             assert!(rel < RING_AGREEMENT, "{tag}: vs reference {rel:e}");
             // Single-valued: the closure gap vanishes (relative to Eq. 15's, 1.4e-3 here).
             assert!(
@@ -137,25 +108,25 @@ fn complete_ring_routes_agree_with_the_closed_form_and_the_series() {
 fn half_ring_and_two_region_forms_agree() {
     let t = thetas();
     for case in cases() {
-        let c = coefficients(case.alpha2, case.wbar2, case.kbar, case.pstar);
-        for route in [Route::CompleteRing, Route::Coupled] {
-            let two = solve(&c, route, Geometry::TwoRegion);
-            let half = solve(&c, route, Geometry::HalfRing);
-            let rel = relative_max(&z_of(&half, &t), &z_of(&two, &t));
+        let c = Coefficients::new(&case.groups);
+        for route in [Method::CollocRing, Method::CollocCoupled] {
+            let two = collocation(&c, route, Geometry::TwoRegion);
+            let half = collocation(&c, route, Geometry::HalfRing);
+            let rel = agreement(&z_of(&half, &t), &z_of(&two, &t));
             assert!(
                 rel < RING_AGREEMENT,
                 "{route:?}: half vs two-region {rel:e}"
             );
             // Even z: both one-sided limits of z''' at the load are +-P*.
             for s in [&two, &half] {
-                let up = s.z_derivative_on(0.0, 3, true);
-                let down = s.z_derivative_on(0.0, 3, false);
+                let up = s.z_derivative_on(0.0, 3, LoadSide::Right).unwrap();
+                let down = s.z_derivative_on(0.0, 3, LoadSide::Left).unwrap();
                 assert!((up - c.pstar).abs() < 1e-8 * c.pstar.abs(), "{up}");
                 assert!((down + c.pstar).abs() < 1e-8 * c.pstar.abs(), "{down}");
             }
         }
         // The coupled two-region route's gauge parameter vanishes (psi is odd).
-        let s = solve(&c, Route::Coupled, Geometry::TwoRegion);
+        let s = collocation(&c, Method::CollocCoupled, Geometry::TwoRegion);
         let lambda = s.solution().parameters()[0];
         assert!(lambda.abs() < 1e-12, "lambda = {lambda:e}");
     }
@@ -165,10 +136,11 @@ fn half_ring_and_two_region_forms_agree() {
 fn eq6_routes_meet_all_six_jumps_and_the_dodge_route_only_four() {
     let c = coefficients(3.121e-5, 4.068e-5, 0.04146, -1.0);
     let jump = |s: &formulations::RingSolution, k| {
-        s.z_derivative_on(0.0, k, true) - s.z_derivative_on(0.0, k, false)
+        s.z_derivative_on(0.0, k, LoadSide::Right).unwrap()
+            - s.z_derivative_on(0.0, k, LoadSide::Left).unwrap()
     };
-    let ring = solve(&c, Route::CompleteRing, Geometry::TwoRegion);
-    let dodge = solve(&c, Route::DodgeClosure, Geometry::TwoRegion);
+    let ring = collocation(&c, Method::CollocRing, Geometry::TwoRegion);
+    let dodge = collocation(&c, Method::CollocDodge, Geometry::TwoRegion);
     let p = c.pstar;
     let expected = [0.0, 0.0, 0.0, 2.0 * p, 0.0, -2.0 * c.a1 * p];
     for (k, e) in expected.iter().enumerate() {
@@ -192,8 +164,8 @@ fn eq6_routes_meet_all_six_jumps_and_the_dodge_route_only_four() {
         jump(&dodge, 5)
     );
     let closed = Eq15::new(&c).unwrap();
-    let j5 = closed.derivatives_on(0.0, analytic::Side::Right)[5]
-        - closed.derivatives_on(0.0, analytic::Side::Left)[5];
+    let j5 = closed.derivatives_on(0.0, LoadSide::Right)[5]
+        - closed.derivatives_on(0.0, LoadSide::Left)[5];
     assert!((jump(&dodge, 5) - j5).abs() < 1e-8 * j5.abs());
 }
 
@@ -204,35 +176,38 @@ fn paper_model_at_400_rpm_gives_the_closure_gap_and_deflections_of_math_md() {
         Speed::from_rpm(400.0).unwrap(),
         Load::from_lb(-1.0).unwrap(),
     );
-    let c = shell::Coefficients::new(&model.groups().unwrap());
-    let dodge = solve(&c, Route::DodgeClosure, Geometry::TwoRegion);
-    let ring = solve(&c, Route::Coupled, Geometry::HalfRing);
-    let pd = dodge.report(&[0.0], Some(&model)).physical.unwrap();
-    let pr = ring.report(&[0.0], Some(&model)).physical.unwrap();
-    // MATH.md section 7: a0 * gap = 8.87e-3 in, 43% of Eq. 15's 0.0207 in.
+    let c = Coefficients::new(&model.groups().unwrap());
+    let dodge = collocation(&c, Method::CollocDodge, Geometry::TwoRegion);
+    let ring = collocation(&c, Method::CollocCoupled, Geometry::HalfRing);
+    let physical = |s: &formulations::RingSolution| {
+        let r = evaluate(&Solved::Collocation(s.clone()), &[0.0], 0.0, 1).unwrap();
+        PhysicalReport::new("dodge1965", &model, &r)
+    };
+    let (pd, pr) = (physical(&dodge), physical(&ring));
+    // docs/MATH.md section 7: a0 * gap = 8.87e-3 in, 43% of Eq. 15's 0.0207 in.
     assert!(
         (pd.closure_gap_in - 8.87e-3).abs() < 0.01e-3,
         "{}",
         pd.closure_gap_in
     );
     assert!(
-        (pd.deflection_in + 0.0207).abs() < 0.00005,
+        (pd.load_point_deflection_in + 0.0207).abs() < 0.00005,
         "{}",
-        pd.deflection_in
+        pd.load_point_deflection_in
     );
     assert!(
-        (pr.deflection_in + 0.0194).abs() < 0.00005,
+        (pr.load_point_deflection_in + 0.0194).abs() < 0.00005,
         "{}",
-        pr.deflection_in
+        pr.load_point_deflection_in
     );
     assert!(pr.closure_gap_in.abs() < 1e-12);
-    let ratio = pd.deflection_in / pr.deflection_in;
+    let ratio = pd.load_point_deflection_in / pr.load_point_deflection_in;
     assert!((ratio - 1.070).abs() < 0.001, "{ratio}");
     // Dynamic stiffness P / (w(0) - w_p), lb/in.
     assert!(
-        (pr.stiffness_lb_per_in - 1.0 / 0.0194).abs() < 0.2,
-        "{}",
-        pr.stiffness_lb_per_in
+        (pr.dynamic_stiffness_lb_per_in.unwrap() - 1.0 / 0.0194).abs() < 0.2,
+        "{:?}",
+        pr.dynamic_stiffness_lb_per_in
     );
     // The series of the closed form agrees.
     let closed = RingClosed::new(&c).unwrap();

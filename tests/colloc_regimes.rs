@@ -6,10 +6,21 @@ mod colloc_support;
 use bvp::{Domain, Problem, SolverOptions};
 use colloc_support::*;
 use formulations::{
-    deflection_scale, dodge, eq6_scale, solve_route, Eq6, FormulationError, Geometry, Modes, Route,
-    RouteOptions,
+    deflection_scale, dodge, eq6_scale, solve, CollocationOptions, Eq6, Formulation,
+    FormulationError, Geometry, Modes,
 };
+use ringstiff::methods::{solve_method, Method, MethodError, MethodOptions};
 use shell::{critical_wbar2, Coefficients, Groups, Load, Model, Ring, Speed};
+
+/// The default options on `geometry`.
+fn on(geometry: Geometry) -> CollocationOptions {
+    CollocationOptions::DEFAULT.on(geometry)
+}
+
+/// The formulation of a collocation method.
+fn form(m: Method) -> Formulation {
+    Formulation::of(m).expect("a collocation method")
+}
 use std::f64::consts::PI;
 
 fn paper(rpm: f64) -> Groups {
@@ -26,11 +37,11 @@ fn paper(rpm: f64) -> Groups {
 fn at_rest_eq6_routes_refuse_and_point_to_the_coupled_route() {
     let c = Coefficients::new(&paper(0.0));
     for (route, geometry) in [
-        (Route::DodgeClosure, Geometry::TwoRegion),
-        (Route::CompleteRing, Geometry::TwoRegion),
-        (Route::CompleteRing, Geometry::HalfRing),
+        (Method::CollocDodge, Geometry::TwoRegion),
+        (Method::CollocRing, Geometry::TwoRegion),
+        (Method::CollocRing, Geometry::HalfRing),
     ] {
-        let e = solve_route(&c, route, geometry, &RouteOptions::default()).unwrap_err();
+        let e = solve(&c, form(route), &on(geometry)).unwrap_err();
         assert!(matches!(e, FormulationError::Static { .. }), "{e:?}");
         assert!(e.to_string().contains("colloc-coupled"), "{e}");
     }
@@ -42,10 +53,10 @@ fn at_rest_the_coupled_route_matches_the_series() {
     let t = thetas();
     let (z, psi) = ring_series(&c, &t);
     for geometry in [Geometry::TwoRegion, Geometry::HalfRing] {
-        let s = solve(&c, Route::Coupled, geometry);
-        let rel = relative_max(&z_of(&s, &t), &z);
+        let s = collocation(&c, Method::CollocCoupled, geometry);
+        let rel = agreement(&z_of(&s, &t), &z);
         assert!(rel < RING_AGREEMENT, "{geometry:?}: z {rel:e}");
-        let rel = relative_max(&psi_of(&s, &t), &psi);
+        let rel = agreement(&psi_of(&s, &t), &psi);
         assert!(rel < RING_AGREEMENT, "{geometry:?}: psi {rel:e}");
         assert!(s.closure_gap().abs() < 1e-10 && s.psi_jump().abs() < 1e-12);
     }
@@ -58,24 +69,18 @@ fn past_the_critical_speed_the_dodge_closure_refuses_and_the_ring_routes_solve()
     let g = paper(3050.0);
     assert!(g.wbar2() > crit);
     let c = Coefficients::new(&g);
-    let e = solve_route(
-        &c,
-        Route::DodgeClosure,
-        Geometry::TwoRegion,
-        &RouteOptions::default(),
-    )
-    .unwrap_err();
+    let e = solve(&c, Formulation::DodgeClosure, &on(Geometry::TwoRegion)).unwrap_err();
     assert!(
         matches!(e, FormulationError::NotSubcritical { .. }),
         "{e:?}"
     );
     let t = thetas();
     let (z, _) = ring_series(&c, &t);
-    for (route, geometry) in RING_ROUTES {
-        let s = solve(&c, route, geometry);
-        let rel = relative_max(&z_of(&s, &t), &z);
+    for (route, geometry) in ring_collocation() {
+        let s = collocation(&c, route, geometry);
+        let rel = agreement(&z_of(&s, &t), &z);
         assert!(rel < RING_AGREEMENT, "{route:?} {geometry:?}: {rel:e}");
-        assert!(s.diagnostics().condition_estimate.is_finite());
+        assert!(s.solver_diagnostics().condition_estimate.is_finite());
     }
 }
 
@@ -101,8 +106,8 @@ fn resonance_wbar2() -> f64 {
 fn at_a_modal_resonance_every_route_gives_a_typed_error() {
     let w2 = resonance_wbar2();
     let c = Coefficients::new(&paper(3000.0).with_wbar2(w2).unwrap());
-    for (route, geometry) in RING_ROUTES {
-        match solve_route(&c, route, geometry, &RouteOptions::default()) {
+    for (route, geometry) in ring_collocation() {
+        match solve(&c, form(route), &on(geometry)) {
             Err(FormulationError::Resonance { nearest_mode, .. }) => assert_eq!(nearest_mode, 6),
             Err(FormulationError::Singular { nearest_mode, .. }) => assert_eq!(nearest_mode, 6),
             other => panic!("{route:?} {geometry:?}: expected a resonance error, got {other:?}"),
@@ -117,20 +122,23 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
     let c = Coefficients::new(&paper(3000.0).with_wbar2(w2).unwrap());
     let t = thetas();
     let (z, _) = ring_series(&c, &t);
-    let far = solve(
+    let far = collocation(
         &Coefficients::new(&paper(400.0)),
-        Route::CompleteRing,
+        Method::CollocRing,
         Geometry::HalfRing,
     );
-    for (route, geometry) in RING_ROUTES {
-        let s = solve(&c, route, geometry);
-        let r = s.report(&t, None);
-        assert_eq!(r.nearest_mode, 6);
-        assert!(r.relative_modal_stiffness.abs() < 1e-4);
-        assert!(r.z.iter().chain(&r.psi).all(|v| v.is_finite()));
-        let rel = relative_max(&r.z, &z);
+    for (route, geometry) in ring_collocation() {
+        let s = collocation(&c, route, geometry);
+        let d = s.diagnostics();
+        assert_eq!(d.nearest_mode, 6);
+        assert!(d.relative_modal_stiffness.abs() < 1e-4);
+        let (zs, psis) = (z_of(&s, &t), psi_of(&s, &t));
+        assert!(zs.iter().chain(&psis).all(|v| v.is_finite()));
+        let rel = agreement(&zs, &z);
         assert!(rel < RING_AGREEMENT, "{route:?} {geometry:?}: {rel:e}");
-        assert!(s.diagnostics().condition_estimate > far.diagnostics().condition_estimate);
+        assert!(
+            s.solver_diagnostics().condition_estimate > far.solver_diagnostics().condition_estimate
+        );
     }
     // Closer still, the condition estimate grows with 1/D(6).
     let conds: Vec<f64> = [1e-4, 1e-6, 1e-8]
@@ -141,8 +149,8 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
                     .with_wbar2(resonance_wbar2() * (1.0 + d))
                     .unwrap(),
             );
-            let s = solve(&c, Route::CompleteRing, Geometry::HalfRing);
-            s.diagnostics().condition_estimate
+            let s = collocation(&c, Method::CollocRing, Geometry::HalfRing);
+            s.solver_diagnostics().condition_estimate
         })
         .collect();
     assert!(conds[2] > 10.0 * conds[0], "{conds:?}");
@@ -155,7 +163,7 @@ fn dodge_closure_at_the_load_is_ill_conditioned_and_at_the_far_ends_is_not() {
     let c = Coefficients::new(&paper(400.0));
     let m = Modes::new(&c).unwrap();
     let l = eq6_scale(&c);
-    let opts = RouteOptions::default().solver_options(&c, Route::DodgeClosure);
+    let opts = CollocationOptions::DEFAULT.solver_options(&c, Formulation::DodgeClosure);
     let cond = |bc| {
         let domain = Domain::new(vec![-PI * l, 0.0, PI * l]).unwrap();
         let p = Problem::new(Eq6::with_scale(&c, l), bc, domain).unwrap();
@@ -185,20 +193,15 @@ fn dodge_closure_at_the_load_is_ill_conditioned_and_at_the_far_ends_is_not() {
 fn options_out_of_range_are_typed_errors() {
     let c = Coefficients::new(&paper(400.0));
     for (tol, k) in [(0.0, 6), (f64::NAN, 6), (1e-10, 0), (1e-10, 8), (2.0, 6)] {
-        let o = RouteOptions {
+        let o = CollocationOptions {
             tol,
             k,
-            ..RouteOptions::default()
+            ..on(Geometry::HalfRing)
         };
-        let e = solve_route(&c, Route::CompleteRing, Geometry::HalfRing, &o).unwrap_err();
+        let e = solve(&c, Formulation::CompleteRing, &o).unwrap_err();
         assert!(matches!(e, FormulationError::InvalidOption { .. }), "{e:?}");
     }
-    let e = solve_route(
-        &c,
-        Route::DodgeClosure,
-        Geometry::HalfRing,
-        &RouteOptions::default(),
-    );
+    let e = solve(&c, Formulation::DodgeClosure, &on(Geometry::HalfRing));
     assert!(matches!(
         e,
         Err(FormulationError::UnsupportedGeometry { .. })
@@ -216,33 +219,173 @@ fn tolerance_and_k_are_honoured() {
     // 1e-12 of max |z|), which the error estimate cannot see.
     for tol in [1e-11, 1e-10, 1e-8, 1e-6] {
         for k in [4, 5, 6, 7] {
-            let o = RouteOptions {
+            let o = CollocationOptions {
                 tol,
                 k,
-                ..RouteOptions::default()
+                ..on(Geometry::HalfRing)
             };
-            let s = solve_route(&c, Route::CompleteRing, Geometry::HalfRing, &o).unwrap();
+            let s = solve(&c, Formulation::CompleteRing, &o).unwrap();
             // The solver's contract, pointwise: |error| <= atol + rtol |z| with
-            // atol = tol * deflection_scale (RouteOptions::solver_options).
+            // atol = tol * deflection_scale (CollocationOptions::solver_options).
             let scale = deflection_scale(&c);
             for (a, b) in z_of(&s, &t).iter().zip(&z) {
                 let err = (a - b).abs();
                 assert!(
                     err <= tol * (scale + b.abs()),
                     "tol {tol:e} k {k}: error {err:e} at z = {b:e}; {:?}",
-                    s.diagnostics()
+                    s.solver_diagnostics()
                 );
             }
-            assert_eq!(s.diagnostics().k, k);
+            assert_eq!(s.solver_diagnostics().k, k);
         }
-        let s = solve_route(
+        let s = solve(
             &c,
-            Route::Coupled,
-            Geometry::HalfRing,
-            &RouteOptions::with_tolerance(tol).unwrap(),
+            Formulation::Coupled,
+            &CollocationOptions::with_tolerance(tol)
+                .unwrap()
+                .on(Geometry::HalfRing),
         )
         .unwrap();
-        assert!(s.diagnostics().intervals <= last);
-        last = s.diagnostics().intervals;
+        assert!(s.solver_diagnostics().intervals <= last);
+        last = s.solver_diagnostics().intervals;
     }
+}
+
+/// Every method on one set of coefficients: either a finite answer or its typed error, never a
+/// NaN or a panic (property 5 of issue 8).
+fn every_method(c: &Coefficients) -> Vec<(Method, Geometry, Result<(), MethodError>)> {
+    let mut out = Vec::new();
+    for (m, geometry) in variants() {
+        let opts = MethodOptions {
+            collocation: on(geometry),
+            ..MethodOptions::DEFAULT
+        };
+        let r = solve_method(m, c, &opts).map(|s| {
+            let r = s.response();
+            for t in dense_angles() {
+                assert!(
+                    r.z(t).is_finite() && r.psi(t).is_finite(),
+                    "{m} {geometry:?} at {t}"
+                );
+            }
+            assert!(r.closure_gap().is_finite());
+        });
+        if let Err(e) = &r {
+            let text = e.to_string();
+            assert!(
+                !text.contains("NaN") && text.starts_with(m.name()),
+                "{m}: {text}"
+            );
+        }
+        out.push((m, geometry, r));
+    }
+    out
+}
+
+fn refused_not_subcritical(e: &Result<(), MethodError>) -> bool {
+    matches!(
+        e,
+        Err(MethodError::Analytic(
+            analytic::AnalyticError::NotSubcritical { .. }
+        )) | Err(MethodError::Formulation(
+            FormulationError::NotSubcritical { .. }
+        ))
+    )
+}
+
+#[test]
+fn thick_rings_past_critical_where_the_discriminant_is_negative_again_are_supercritical() {
+    // alpha^2 = 1e-3, kbar = 1: the first critical wbar^2 is about 0.065; the discriminant of
+    // the cubic turns negative again past about 0.588 (docs/MATH.md section 3.2).
+    let g = Groups::new(1e-3, 0.7, 1.0, -1.0).unwrap();
+    let c = Coefficients::new(&g);
+    let wc = g.critical_wbar2().unwrap();
+    assert!((wc - 0.065).abs() < 0.001, "{wc}");
+    assert!(c.discriminant() < 0.0, "the discriminant is negative again");
+    assert_eq!(c.regime(), shell::Regime::Supercritical);
+    for (m, geometry, r) in every_method(&c) {
+        if matches!(m, Method::Eq15 | Method::CollocDodge | Method::RingClosed) {
+            assert!(refused_not_subcritical(&r), "{m} {geometry:?}: {r:?}");
+        }
+    }
+    // A ring with no critical speed below the membrane speed gets its typed error.
+    let g = Groups::new(3e-2, 0.1, 30.0, -1.0).unwrap();
+    assert!(matches!(
+        g.critical_wbar2(),
+        Err(shell::ModelError::NoCriticalSpeed { .. })
+    ));
+}
+
+#[test]
+fn at_the_critical_speed_the_subcritical_methods_refuse() {
+    for (alpha2, kbar) in [(3.121e-5, 0.04146), (1e-4, 0.1), (1e-3, 1.0), (1e-6, 1e-4)] {
+        let g = Groups::new(alpha2, 0.0, kbar, -1.0).unwrap();
+        let wc = g.critical_wbar2().unwrap();
+        let c = Coefficients::new(&g.with_wbar2(wc).unwrap());
+        assert_eq!(c.regime(), shell::Regime::Supercritical);
+        for (m, geometry, r) in every_method(&c) {
+            if matches!(m, Method::Eq15 | Method::CollocDodge | Method::RingClosed) {
+                assert!(refused_not_subcritical(&r), "{m} {geometry:?}: {r:?}");
+            }
+        }
+        // Just below it they apply.
+        let below = Coefficients::new(&g.with_wbar2(wc * (1.0 - 1e-6)).unwrap());
+        assert!(analytic::Eq15::new(&below).is_ok());
+    }
+}
+
+#[test]
+fn near_and_at_rest_every_method_answers_or_refuses_cleanly() {
+    for (alpha2, kbar) in [(3.121e-5, 0.04146), (1e-6, 1e-5), (1e-3, 100.0)] {
+        for wbar2 in [0.0, 1e-14, 1e-10] {
+            let c = Coefficients::new(&Groups::new(alpha2, wbar2, kbar, 1.0).unwrap());
+            for (m, geometry, r) in every_method(&c) {
+                if wbar2 == 0.0 && m != Method::RingSeries && m != Method::CollocCoupled {
+                    assert!(r.is_err(), "{m} {geometry:?} at rest");
+                }
+                if m == Method::CollocCoupled && wbar2 == 0.0 {
+                    assert!(r.is_ok(), "{m} {geometry:?} at rest: {r:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn at_resonances_past_critical_the_ring_methods_give_typed_errors() {
+    // D(n) = 0 for n = 5..8 on the paper's ring, by bisection past the critical speed.
+    let base = paper(3000.0);
+    let crit = critical_wbar2(&base).unwrap();
+    let mut tested = 0;
+    for n in [5.0, 6.0, 7.0] {
+        let d = |w2: f64| Coefficients::new(&base.with_wbar2(w2).unwrap()).modal_stiffness(n);
+        let (mut lo, mut hi) = (crit, 2.0 * crit);
+        if d(lo).signum() == d(hi).signum() {
+            continue;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if d(mid).signum() == d(lo).signum() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let c = Coefficients::new(&base.with_wbar2(lo).unwrap());
+        tested += 1;
+        for (m, geometry, r) in every_method(&c) {
+            if m.is_collocation() && !m.is_dodge_closure() {
+                assert!(
+                    matches!(
+                        r,
+                        Err(MethodError::Formulation(
+                            FormulationError::Resonance { .. } | FormulationError::Singular { .. }
+                        ))
+                    ),
+                    "n = {n}: {m} {geometry:?}: {r:?}"
+                );
+            }
+        }
+    }
+    assert!(tested >= 2, "resonances found: {tested}");
 }

@@ -1,7 +1,17 @@
 //! Command-line arguments (clap derive). `solve`'s names are the scripting contract.
 
-use crate::routes::Method;
+use crate::methods::{Method, MethodOptions};
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
+use formulations::{CollocationOptions, Geometry};
+
+/// Parses a method name (`eq15`, `ring-closed`, ...), listing the possible values in `--help`.
+fn method_parser() -> impl TypedValueParser<Value = Method> {
+    PossibleValuesParser::new(Method::ALL.map(Method::name)).try_map(|s| s.parse::<Method>())
+}
+
+/// The collocation defaults, defined once in `formulations`.
+const COLLOCATION: CollocationOptions = CollocationOptions::DEFAULT;
 
 /// Verification studies of Dodge's (1965) rotating-ring tire model.
 #[derive(Debug, Parser)]
@@ -27,7 +37,7 @@ pub enum Command {
 /// A named physical model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Preset {
-    /// The paper's experimental model (MATH.md section 8).
+    /// The paper's experimental model (docs/MATH.md section 8).
     Dodge1965,
 }
 
@@ -89,16 +99,16 @@ pub struct SolveArgs {
     #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
     pub theta: Option<Vec<f64>>,
     /// Solution method.
-    #[arg(long, value_enum, default_value_t = Method::RingClosed)]
+    #[arg(long, default_value = "ring-closed", value_parser = method_parser())]
     pub method: Method,
     /// Collocation methods: solve the complete ring on the half ring [0, pi] by symmetry.
     #[arg(long)]
     pub half_ring: bool,
     /// Collocation methods: tolerance, relative to the load's deflection (1e-14 <= T < 1).
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = COLLOCATION.tol)]
     pub tol: f64,
     /// Collocation methods: Gauss points per subinterval (1..=7).
-    #[arg(long, default_value_t = 7)]
+    #[arg(long, default_value_t = COLLOCATION.k)]
     pub k: usize,
     /// Repeat the solve N times (the reported time is the median).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
@@ -126,10 +136,10 @@ pub struct CompareArgs {
     #[arg(long, default_value_t = -1.0, allow_negative_numbers = true)]
     pub load_lb: f64,
     /// Collocation tolerance (1e-14 <= T < 1).
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = COLLOCATION.tol)]
     pub tol: f64,
     /// Collocation Gauss points per subinterval (1..=7).
-    #[arg(long, default_value_t = 7)]
+    #[arg(long, default_value_t = COLLOCATION.k)]
     pub k: usize,
     /// Runs per route; the time reported is the median.
     #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(1..))]
@@ -139,12 +149,45 @@ pub struct CompareArgs {
     pub json: bool,
 }
 
+impl CompareArgs {
+    /// The method options these arguments ask for (two regions; the comparison adds the half
+    /// ring itself).
+    pub fn method_options(&self) -> MethodOptions {
+        MethodOptions {
+            collocation: CollocationOptions {
+                tol: self.tol,
+                k: self.k,
+                ..COLLOCATION
+            },
+            ..MethodOptions::DEFAULT
+        }
+    }
+}
+
 impl SolveArgs {
     /// The arguments of a bare `ringstiff solve` (the default job).
     pub fn defaults() -> Self {
         match Cli::parse_from(["ringstiff", "solve"]).command {
             Some(Command::Solve(a)) => *a,
             _ => unreachable!("`solve` parses to Command::Solve"),
+        }
+    }
+
+    /// The method options these arguments ask for: the defaults with `--tol`, `--k` and
+    /// `--half-ring` applied.
+    pub fn method_options(&self) -> MethodOptions {
+        MethodOptions {
+            collocation: CollocationOptions {
+                tol: self.tol,
+                k: self.k,
+                geometry: if self.half_ring {
+                    Geometry::HalfRing
+                } else {
+                    Geometry::TwoRegion
+                },
+                ..COLLOCATION
+            },
+            ..MethodOptions::DEFAULT
         }
     }
 

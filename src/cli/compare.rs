@@ -1,6 +1,6 @@
 //! `ringstiff compare`: every route side by side on the paper's model, the study's core table.
 //!
-//! Each route solves the same model (the `dodge1965` preset at `--rpm`, load `--load-lb`) and is
+//! Each method solves the same model (the `dodge1965` preset at `--rpm`, load `--load-lb`) and is
 //! evaluated at 257 angles over `[-pi, pi]`. Two agreement measures are printed, each
 //! `max_theta |z_a - z_b| / max_theta |z_b|`: against the complete ring in closed form, and
 //! against Eq. 15. The closed forms and the collocation routes are computed independently: the
@@ -8,24 +8,27 @@
 
 use crate::cli::args::CompareArgs;
 use crate::cli::error::CliError;
+use crate::methods::{run_method, Method, MethodResult};
+use crate::output::report::PhysicalReport;
 use crate::output::table::TextTable;
-use crate::routes::{run_route, Method, RouteOptions, RouteResult};
+use formulations::Geometry;
 use serde::Serialize;
-use shell::{Load, Model, Ring, Speed};
+use shell::{agreement, Load, Model, Ring, Speed};
 use std::f64::consts::PI;
 use std::io::Write;
 
-/// The routes compared, with whether the collocation ones use the half ring.
-pub const ROUTES: [(Method, bool); 8] = [
-    (Method::Eq15, false),
-    (Method::RingClosed, false),
-    (Method::RingSeries, false),
-    (Method::CollocDodge, false),
-    (Method::CollocRing, false),
-    (Method::CollocRing, true),
-    (Method::CollocCoupled, false),
-    (Method::CollocCoupled, true),
-];
+/// The variants compared: every [`Method`], and the complete-ring collocation methods also on
+/// the half ring.
+pub fn variants() -> Vec<(Method, Geometry)> {
+    let mut out = Vec::new();
+    for m in Method::ALL {
+        out.push((m, Geometry::TwoRegion));
+        if matches!(m, Method::CollocRing | Method::CollocCoupled) {
+            out.push((m, Geometry::HalfRing));
+        }
+    }
+    out
+}
 
 /// One route's line of the comparison; a route that refuses these inputs (Eq. 15 at rest, say)
 /// has only `error`.
@@ -75,19 +78,6 @@ pub struct CompareReport {
     pub rows: Vec<CompareRow>,
 }
 
-fn relative_max(a: &[f64], b: &[f64]) -> f64 {
-    let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let diff = a
-        .iter()
-        .zip(b)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
-    if scale > 0.0 {
-        diff / scale
-    } else {
-        diff
-    }
-}
-
 /// Builds the comparison.
 ///
 /// # Errors
@@ -99,60 +89,42 @@ pub fn compare(a: &CompareArgs) -> Result<CompareReport, CliError> {
     let groups = Model::new(ring, speed, load)
         .groups()
         .map_err(|e| CliError::model(e, true))?;
+    let model = Model::new(ring, speed, load);
     let thetas: Vec<f64> = (0..257)
         .map(|i| -PI + 2.0 * PI * i as f64 / 256.0)
         .collect();
-    let base = RouteOptions {
-        tol: a.tol,
-        k: a.k,
-        ..RouteOptions::default()
+    let base = a.method_options();
+    let run = |method: Method, geometry: Geometry| -> Result<MethodResult, CliError> {
+        let mut opts = base;
+        opts.collocation.geometry = geometry;
+        run_method(method, &groups, &thetas, &opts, a.repeat)
+            .map(|(_, r)| r)
+            .map_err(|source| CliError::Method { method, source })
     };
-    let run = |method: Method, half_ring: bool| -> Result<(RouteResult, f64), CliError> {
-        let opts = RouteOptions { half_ring, ..base };
-        let mut times = Vec::with_capacity(a.repeat as usize);
-        let mut last = None;
-        for _ in 0..a.repeat {
-            let r =
-                run_route(method, &groups, &thetas, &opts).map_err(|source| CliError::Route {
-                    method: method.name(),
-                    source,
-                })?;
-            times.push(r.diagnostics.solve_seconds);
-            last = Some(r);
-        }
-        times.sort_by(f64::total_cmp);
-        let median = times[times.len() / 2];
-        last.map(|r| (r, median)).ok_or(CliError::Route {
-            method: method.name(),
-            source: crate::routes::RouteError::NonFinite {
-                method: method.name(),
-                quantity: "the route (no repeat ran)",
-            },
-        })
-    };
-    let ring_reference = run(Method::RingClosed, false)
-        .or_else(|_| run(Method::RingSeries, false))?
-        .0;
-    let eq15 = run(Method::Eq15, false).ok().map(|r| r.0);
-    let a0 = ring.inch_pound().radius_in;
-    let p_lb = a.load_lb;
-    let mid = thetas.len() / 2; // theta = 0
+    let ring_reference = run(Method::RingClosed, Geometry::TwoRegion)
+        .or_else(|_| run(Method::RingSeries, Geometry::TwoRegion))?;
+    let eq15 = run(Method::Eq15, Geometry::TwoRegion).ok();
     let mut rows = Vec::new();
-    for (method, half_ring) in ROUTES {
-        let row = match run(method, half_ring) {
-            Ok((r, median)) => {
-                let deflection_in = a0 * (r.z[mid] - r.z_particular);
+    for (method, geometry) in variants() {
+        let half_ring = geometry == Geometry::HalfRing;
+        let row = match run(method, geometry) {
+            Ok(r) => {
+                let p = PhysicalReport::new("dodge1965", &model, &r);
                 CompareRow {
                     method: method.name(),
                     half_ring,
                     error: None,
-                    deflection_in: Some(deflection_in),
-                    stiffness_lb_per_in: Some(p_lb / deflection_in),
-                    closure_gap_in: Some(a0 * r.closure_gap),
-                    vs_ring: Some(relative_max(&r.z, &ring_reference.z)),
-                    vs_eq15: eq15.as_ref().map(|e| relative_max(&r.z, &e.z)),
-                    intervals: r.diagnostics.collocation.as_ref().map(|c| c.intervals),
-                    median_us: Some(median * 1e6),
+                    deflection_in: Some(p.load_point_deflection_in),
+                    stiffness_lb_per_in: p.dynamic_stiffness_lb_per_in,
+                    closure_gap_in: Some(p.closure_gap_in),
+                    vs_ring: Some(agreement(&r.z, &ring_reference.z)),
+                    vs_eq15: eq15.as_ref().map(|e| agreement(&r.z, &e.z)),
+                    intervals: r
+                        .diagnostics
+                        .collocation
+                        .as_ref()
+                        .map(|c| c.solver.intervals),
+                    median_us: Some(r.diagnostics.solve_seconds * 1e6),
                 }
             }
             Err(e) => CompareRow {
@@ -192,7 +164,7 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
         return Ok(());
     }
     let mut t = TextTable::new([
-        "route",
+        "method",
         "a0 (z(0) - z_p) [in]",
         "P/w [lb/in]",
         "closure gap [in]",
@@ -237,7 +209,7 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
     write!(out, "{}", t.render())?;
     writeln!(
         out,
-        "\nvs X: max over the angles of |z - z_X| / max |z_X| (ring: the closed form, or the series at\nrest). The complete-ring routes agree with each other; Eq. 15 and the Dodge closure differ from\nthem by what Eq. 15 leaves out (MATH.md section 7)."
+        "\nvs X: max over the angles of |z - z_X| / max |z_X| (ring: the closed form, or the series at\nrest). The complete-ring routes agree with each other; Eq. 15 and the Dodge closure differ from\nthem by what Eq. 15 leaves out (docs/MATH.md section 7)."
     )?;
     for line in refused {
         writeln!(out, "refused: {line}")?;

@@ -1,6 +1,6 @@
 //! Errors of the command line, each a single line naming the input.
 
-use crate::routes::RouteError;
+use crate::methods::{Method, MethodError};
 use shell::{ModelError, Parameter};
 
 /// A command-line failure.
@@ -15,19 +15,19 @@ pub enum CliError {
         /// Why.
         source: ModelError,
     },
-    /// The route refused the input.
+    /// The method refused the input (its message names the method).
     #[error("{source}")]
-    Route {
-        /// The method name.
-        method: &'static str,
+    Method {
+        /// The method.
+        method: Method,
         /// Why.
-        source: RouteError,
+        source: MethodError,
     },
     /// An angle was bad.
     #[error("--theta: {source}")]
     Theta {
         /// Why.
-        source: RouteError,
+        source: MethodError,
     },
     /// Output failed.
     #[error("writing output: {0}")]

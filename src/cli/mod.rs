@@ -1,6 +1,7 @@
 //! The command line: arguments, the `solve`, `table1` and `compare` jobs, and their errors.
 
 pub mod args;
+pub mod clap_error;
 pub mod compare;
 pub mod error;
 pub mod solve;

@@ -1,12 +1,12 @@
-//! `ringstiff solve`: build the problem, run the route (repeatedly), print a table or JSON.
+//! `ringstiff solve`: build the input, run the method (repeatedly), print a table or JSON.
 
 use crate::cli::args::SolveArgs;
 use crate::cli::error::CliError;
-use crate::output::report::{GroupsReport, PhysicalReport, RingReport, SolveReport};
+use crate::methods::{run_method, MethodError};
+use crate::output::report::{GroupsReport, PhysicalReport, SolveReport};
 use crate::output::table::{sci, TextTable};
-use crate::routes::{run_route, RouteError, RouteOptions, RouteResult};
-use shell::units::{M_PER_IN, N_M_PER_LB_IN};
-use shell::{critical_wbar2, Coefficients, Groups, InchPound, Load, Model, Ring, Speed};
+use formulations::Geometry;
+use shell::{Coefficients, Groups, InchPound, Load, Model, Ring, Speed};
 use std::f64::consts::PI;
 use std::io::Write;
 
@@ -21,16 +21,16 @@ pub const DEFAULT_THETA: [f64; 7] = [
     PI,
 ];
 
-/// The problem as given: a physical model or bare groups.
+/// The input as given: a physical model or bare groups.
 #[derive(Debug, Clone, Copy)]
-pub enum Problem {
+pub enum Input {
     /// A preset with overrides.
     Physical(Model),
     /// The four dimensionless groups.
     Groups(Groups),
 }
 
-impl Problem {
+impl Input {
     /// Builds the problem from the arguments, validating every value.
     ///
     /// # Errors
@@ -40,7 +40,7 @@ impl Problem {
             let get = |v: Option<f64>| v.unwrap_or(f64::NAN);
             let g = Groups::new(get(a.alpha2), get(a.wbar2), get(a.kbar), get(a.pstar))
                 .map_err(|e| CliError::model(e, false))?;
-            return Ok(Problem::Groups(g));
+            return Ok(Input::Groups(g));
         }
         let p = Ring::dodge1965().inch_pound();
         let ip = InchPound {
@@ -57,83 +57,15 @@ impl Problem {
         let load = Load::from_lb(a.load_lb.unwrap_or(-1.0)).map_err(phys)?;
         let model = Model::new(ring, speed, load);
         model.groups().map_err(phys)?;
-        Ok(Problem::Physical(model))
+        Ok(Input::Physical(model))
     }
 
     /// The dimensionless groups.
     pub fn groups(&self) -> Groups {
         match self {
-            Problem::Groups(g) => *g,
-            Problem::Physical(m) => m.groups().expect("validated in from_args"),
+            Input::Groups(g) => *g,
+            Input::Physical(m) => m.groups().expect("validated in from_args"),
         }
-    }
-}
-
-/// Runs the route `repeat` times on `thetas` plus the load point; returns the last result (its
-/// time replaced by the median) and `z(0)`.
-fn solve(a: &SolveArgs, groups: &Groups, thetas: &[f64]) -> Result<(RouteResult, f64), CliError> {
-    let mut with_load = thetas.to_vec();
-    with_load.push(0.0);
-    let options = RouteOptions {
-        half_ring: a.half_ring,
-        tol: a.tol,
-        k: a.k,
-        ..RouteOptions::default()
-    };
-    let wrap = |source: RouteError| match source {
-        RouteError::Theta { .. } => CliError::Theta { source },
-        source => CliError::Route {
-            method: a.method.name(),
-            source,
-        },
-    };
-    let mut times = Vec::with_capacity(a.repeat as usize);
-    let mut last = None;
-    for _ in 0..a.repeat {
-        let r = run_route(a.method, groups, &with_load, &options).map_err(wrap)?;
-        times.push(r.diagnostics.solve_seconds);
-        last = Some(r);
-    }
-    let mut r = last.expect("repeat >= 1");
-    times.sort_by(f64::total_cmp);
-    let n = times.len();
-    r.diagnostics.solve_seconds = if n % 2 == 1 {
-        times[n / 2]
-    } else {
-        0.5 * (times[n / 2 - 1] + times[n / 2])
-    };
-    r.diagnostics.repeats = a.repeat;
-    let z0 = r.z.pop().expect("the load point was appended");
-    if let Some(p) = r.psi.as_mut() {
-        p.pop();
-    }
-    Ok((r, z0))
-}
-
-fn physical_report(m: &Model, r: &RouteResult, z0: f64) -> PhysicalReport {
-    let a0_in = m.ring.inch_pound().radius_in;
-    let a0_m = m.ring.radius_m();
-    let defl_in = a0_in * (z0 - r.z_particular);
-    let stiffness = (defl_in != 0.0 && m.load.lb() != 0.0).then(|| m.load.lb() / defl_in);
-    let groups = m.groups().expect("validated");
-    PhysicalReport {
-        preset: "dodge1965",
-        ring: RingReport {
-            inch_pound: m.ring.inch_pound(),
-            si: m.ring,
-        },
-        rpm: m.speed.rpm(),
-        rad_per_s: m.speed.rad_per_s(),
-        load_lb: m.load.lb(),
-        load_n: m.load.newtons(),
-        w_in: r.z.iter().map(|z| a0_in * z).collect(),
-        w_m: r.z.iter().map(|z| a0_m * z).collect(),
-        load_point_deflection_in: defl_in,
-        load_point_deflection_m: defl_in * M_PER_IN,
-        dynamic_stiffness_lb_per_in: stiffness,
-        dynamic_stiffness_n_per_m: stiffness.map(|s| s * N_M_PER_LB_IN),
-        closure_gap_in: a0_in * r.closure_gap,
-        critical_rpm: critical_wbar2(&groups).map(|w| m.ring.speed_for_wbar2(w).rpm()),
     }
 }
 
@@ -142,13 +74,20 @@ fn physical_report(m: &Model, r: &RouteResult, z0: f64) -> PhysicalReport {
 /// # Errors
 /// [`CliError`] for bad input or a failed write.
 pub fn run(a: &SolveArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let problem = Problem::from_args(a)?;
-    let groups = problem.groups();
+    let input = Input::from_args(a)?;
+    let groups = input.groups();
     let thetas = a.theta.clone().unwrap_or_else(|| DEFAULT_THETA.to_vec());
-    let (result, z0) = solve(a, &groups, &thetas)?;
-    let physical = match &problem {
-        Problem::Physical(m) => Some(physical_report(m, &result, z0)),
-        Problem::Groups(_) => None,
+    let (_, result) = run_method(a.method, &groups, &thetas, &a.method_options(), a.repeat)
+        .map_err(|source| match source {
+            MethodError::Theta { .. } => CliError::Theta { source },
+            source => CliError::Method {
+                method: a.method,
+                source,
+            },
+        })?;
+    let physical = match &input {
+        Input::Physical(m) => Some(PhysicalReport::new("dodge1965", m, &result)),
+        Input::Groups(_) => None,
     };
     let report = SolveReport {
         input: if physical.is_some() {
@@ -156,7 +95,6 @@ pub fn run(a: &SolveArgs, out: &mut dyn Write) -> Result<(), CliError> {
         } else {
             "groups"
         },
-        theta: &thetas,
         result: &result,
         groups: GroupsReport::from(&groups),
         coefficients: Coefficients::new(&groups),
@@ -208,24 +146,19 @@ pub fn render(r: &SolveReport<'_>) -> String {
         );
     }
     s += "\n\n";
-    let mut headers = vec!["theta [rad]", "theta [deg]", "z = w/a0"];
-    if res.psi.is_some() {
-        headers.push("psi = v/a0");
-    }
+    let mut headers = vec!["theta [rad]", "theta [deg]", "z = w/a0", "psi = v/a0"];
     if r.physical.is_some() {
         headers.extend(["w [in]", "w - w_p [in]"]);
     }
     let mut t = TextTable::new(headers);
-    for (i, th) in r.theta.iter().enumerate() {
+    for (i, th) in res.theta.iter().enumerate() {
         let z = res.z[i];
         let mut row = vec![
             format!("{th:.6}"),
             format!("{:.3}", th.to_degrees()),
             sci(z, 10),
+            sci(res.psi[i], 10),
         ];
-        if let Some(p) = &res.psi {
-            row.push(sci(p[i], 10));
-        }
         if let Some(p) = &r.physical {
             let a0 = p.ring.inch_pound.radius_in;
             row.push(format!("{:.7}", a0 * z));
@@ -257,25 +190,29 @@ pub fn render(r: &SolveReport<'_>) -> String {
         None => s += &format!("closure gap integral(psi') = {}\n", sci(res.closure_gap, 4)),
     }
     let d = &res.diagnostics;
-    if let (Some(n), Some(b)) = (d.series_terms, d.truncation_bound_z) {
-        s += &format!("series: {n} terms, truncation bound on z {}\n", sci(b, 2));
+    if let Some(series) = &d.series {
+        s += &format!(
+            "series: {} terms, truncation bound on z {}\n",
+            series.series_terms,
+            sci(series.truncation_bound_z, 2)
+        );
     }
     if let Some(c) = &d.collocation {
         s += &format!(
             "collocation ({}, k = {}, tol {}): {} subintervals, {} mesh passes, {} Newton steps, \
              scaled error estimate {}, condition estimate {}\n",
-            if c.geometry == formulations::Geometry::HalfRing {
+            if c.geometry == Geometry::HalfRing {
                 "half ring"
             } else {
                 "two regions"
             },
-            c.k,
+            c.solver.k,
             sci(c.tol, 1),
-            c.intervals,
-            c.mesh_iterations,
-            c.newton_iterations,
-            sci(c.scaled_error_estimate, 2),
-            sci(c.condition_estimate, 2)
+            c.solver.intervals,
+            c.solver.mesh_iterations,
+            c.solver.newton_iterations,
+            sci(c.solver.scaled_error_estimate, 2),
+            sci(c.solver.condition_estimate, 2)
         );
     }
     s += &format!(

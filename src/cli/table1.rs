@@ -2,14 +2,15 @@
 
 use crate::cli::args::Table1Args;
 use crate::cli::error::CliError;
+use crate::methods::{run_method, Method, MethodOptions};
+use crate::output::report::PhysicalReport;
 use crate::output::table::TextTable;
-use crate::routes::{run_route, Method, RouteOptions};
 use serde::Serialize;
 use shell::{Load, Model, Ring, Speed};
 use std::io::Write;
 
 /// Dodge (1965), Table 1: point load (lb, outward positive) and measured deflection (in) at
-/// 400 rpm, on the experimental model (MATH.md section 8). The dial gauge was set while running.
+/// 400 rpm, on the experimental model (docs/MATH.md section 8). The dial gauge was set while running.
 pub const TABLE1: [(f64, f64); 9] = [
     (-1.0, -0.021),
     (-2.0, -0.041),
@@ -59,22 +60,17 @@ fn deflection(method: Method, load_lb: f64) -> Result<f64, CliError> {
     let ring = Ring::dodge1965();
     let speed = Speed::from_rpm(TABLE1_RPM).map_err(|e| CliError::model(e, true))?;
     let load = Load::from_lb(load_lb).map_err(|e| CliError::model(e, true))?;
-    let g = Model::new(ring, speed, load)
-        .groups()
-        .map_err(|e| CliError::model(e, true))?;
-    let r = run_route(method, &g, &[0.0], &RouteOptions::default()).map_err(|source| {
-        CliError::Route {
-            method: method.name(),
-            source,
-        }
-    })?;
-    Ok(ring.inch_pound().radius_in * (r.z[0] - r.z_particular))
+    let model = Model::new(ring, speed, load);
+    let g = model.groups().map_err(|e| CliError::model(e, true))?;
+    let (_, r) = run_method(method, &g, &[], &MethodOptions::DEFAULT, 1)
+        .map_err(|source| CliError::Method { method, source })?;
+    Ok(PhysicalReport::new("dodge1965", &model, &r).load_point_deflection_in)
 }
 
 /// Builds the comparison.
 ///
 /// # Errors
-/// [`CliError::Route`] if a route fails (it does not for the paper's model).
+/// [`CliError::Method`] if a route fails (it does not for the paper's model).
 pub fn table1() -> Result<Table1Report, CliError> {
     let mut rows = Vec::new();
     for (load_lb, measured_in) in TABLE1 {

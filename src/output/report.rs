@@ -1,8 +1,9 @@
-//! The JSON report of `ringstiff solve`.
+//! The JSON report of `ringstiff solve`, and the one physical report of the project.
 
-use crate::routes::RouteResult;
+use crate::methods::MethodResult;
 use serde::Serialize;
-use shell::{Coefficients, Groups, InchPound, Ring};
+use shell::units::{M_PER_IN, N_M_PER_LB_IN};
+use shell::{Coefficients, Groups, InchPound, Model, Ring};
 
 /// The dimensionless groups used.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -37,7 +38,8 @@ pub struct RingReport {
     pub si: Ring,
 }
 
-/// Physical quantities, present when the input was physical.
+/// A method's answer in physical units, for a physical [`Model`]: the one physical report
+/// (`ringstiff solve` prints it, `compare` and `table1` read their deflections off it).
 #[derive(Debug, Clone, Serialize)]
 pub struct PhysicalReport {
     /// The preset started from.
@@ -67,8 +69,38 @@ pub struct PhysicalReport {
     pub dynamic_stiffness_n_per_m: Option<f64>,
     /// `a0 * closure_gap`: how far the tangential displacement fails to close, inches.
     pub closure_gap_in: f64,
-    /// Critical speed of this ring (discriminant of Eq. 10 changes sign), rpm.
+    /// The first critical speed of this ring (the smallest `wbar^2 > 0` where the discriminant
+    /// of Eq. 10 vanishes, `docs/MATH.md` section 3.2), rpm; absent if it has none.
     pub critical_rpm: Option<f64>,
+}
+
+impl PhysicalReport {
+    /// The answer `r` in the units of the model `m` (started from the preset `preset`).
+    pub fn new(preset: &'static str, m: &Model, r: &MethodResult) -> Self {
+        let a0_in = m.ring.inch_pound().radius_in;
+        let a0_m = m.ring.radius_m();
+        let defl_in = a0_in * r.load_point_deflection;
+        let stiffness = (defl_in != 0.0 && m.load.lb() != 0.0).then(|| m.load.lb() / defl_in);
+        PhysicalReport {
+            preset,
+            ring: RingReport {
+                inch_pound: m.ring.inch_pound(),
+                si: m.ring,
+            },
+            rpm: m.speed.rpm(),
+            rad_per_s: m.speed.rad_per_s(),
+            load_lb: m.load.lb(),
+            load_n: m.load.newtons(),
+            w_in: r.z.iter().map(|z| a0_in * z).collect(),
+            w_m: r.z.iter().map(|z| a0_m * z).collect(),
+            load_point_deflection_in: defl_in,
+            load_point_deflection_m: defl_in * M_PER_IN,
+            dynamic_stiffness_lb_per_in: stiffness,
+            dynamic_stiffness_n_per_m: stiffness.map(|s| s * N_M_PER_LB_IN),
+            closure_gap_in: a0_in * r.closure_gap,
+            critical_rpm: m.critical_speed().ok().map(|s| s.rpm()),
+        }
+    }
 }
 
 /// Everything `ringstiff solve --json` prints.
@@ -76,11 +108,10 @@ pub struct PhysicalReport {
 pub struct SolveReport<'a> {
     /// `"preset"` or `"groups"`.
     pub input: &'static str,
-    /// The angles, radians from the load, as given.
-    pub theta: &'a [f64],
-    /// The route's answer (method, z, psi, z_particular, roots, closure_gap, diagnostics, ...).
+    /// The method's answer (method, theta, z, psi, z_particular, z_load, roots, closure_gap,
+    /// diagnostics, ...).
     #[serde(flatten)]
-    pub result: &'a RouteResult,
+    pub result: &'a MethodResult,
     /// The groups used.
     pub groups: GroupsReport,
     /// `A1..A5`, `H1..H4`, `mu^2`.

@@ -1,23 +1,88 @@
-//! Shared helpers of the collocation comparison tests.
+//! Shared helpers of the collocation tests: one list of methods, one agreement measure
+//! (`shell::agreement`), off-mesh angles, and the solver tolerance the tests use.
 #![allow(dead_code)]
 
-use analytic::{Eq15, RingClosed, RingSeries};
-use formulations::{solve_route, Geometry, RingSolution, Route, RouteOptions};
-use shell::{Coefficients, Groups};
+use formulations::{CollocationOptions, Formulation, Geometry, RingSolution};
+use ringstiff::methods::{solve_method, Method, MethodOptions, Solved};
+use shell::{Coefficients, Groups, Response};
 use std::f64::consts::PI;
 
-/// The agreement measure of the routes: `max_theta |a - b| / max_theta |b|` over `thetas`.
-pub fn relative_max(a: &[f64], b: &[f64]) -> f64 {
-    let diff = a
-        .iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
-    let scale = b.iter().map(|y| y.abs()).fold(0.0, f64::max);
-    diff / scale
+pub use shell::agreement;
+
+/// Solver tolerance of the agreement tests: a decade below the tightest agreement they assert
+/// (1e-10), since the solver's tolerance bounds each method's own error, and two errors add.
+pub const TEST_TOL: f64 = 1e-11;
+
+/// The method options of the tests: the defaults at [`TEST_TOL`].
+pub fn options(geometry: Geometry) -> MethodOptions {
+    MethodOptions {
+        collocation: CollocationOptions {
+            tol: TEST_TOL,
+            geometry,
+            ..CollocationOptions::DEFAULT
+        },
+        ..MethodOptions::DEFAULT
+    }
 }
 
-/// 257 angles over `[-pi, pi]` (including `0` and `+-pi`) plus both sides of the load.
+/// Agreement required of `colloc-dodge` with `eq15`.
+pub const DODGE_AGREEMENT: f64 = 1e-9;
+/// Agreement required among the complete-ring methods.
+pub const RING_AGREEMENT: f64 = 1e-10;
+/// Agreement required of `psi` recovered from an Eq. 6 solution by integrating the first of
+/// Eqs. 5 (it inherits `z`'s error, amplified by about `pi A2 / A3`, and `z'''`'s).
+pub const PSI_FROM_Z_AGREEMENT: f64 = 1e-9;
+
+/// Every method with the geometries it is solved on: the one list the tests iterate.
+pub fn variants() -> Vec<(Method, Geometry)> {
+    let mut out = Vec::new();
+    for m in Method::ALL {
+        out.push((m, Geometry::TwoRegion));
+        if matches!(m, Method::CollocRing | Method::CollocCoupled) {
+            out.push((m, Geometry::HalfRing));
+        }
+    }
+    out
+}
+
+/// The complete-ring collocation variants (Eq. 6 and Eq. 5, two regions and half ring).
+pub fn ring_collocation() -> Vec<(Method, Geometry)> {
+    variants()
+        .into_iter()
+        .filter(|(m, _)| m.is_collocation() && !m.is_dodge_closure())
+        .collect()
+}
+
+/// Coefficients of valid groups.
+pub fn coefficients(alpha2: f64, wbar2: f64, kbar: f64, pstar: f64) -> Coefficients {
+    Coefficients::new(&Groups::new(alpha2, wbar2, kbar, pstar).expect("valid groups"))
+}
+
+/// Solves `method` (on `geometry`) at the tests' tolerance, or panics naming it.
+pub fn solve(c: &Coefficients, method: Method, geometry: Geometry) -> Solved {
+    solve_method(method, c, &options(geometry))
+        .unwrap_or_else(|e| panic!("{method} {geometry:?}: {e}"))
+}
+
+/// The collocation solution of a collocation method.
+pub fn collocation(c: &Coefficients, method: Method, geometry: Geometry) -> RingSolution {
+    let f = Formulation::of(method).expect("a collocation method");
+    formulations::solve(c, f, &options(geometry).collocation)
+        .unwrap_or_else(|e| panic!("{method} {geometry:?}: {e}"))
+}
+
+/// `z` of a response at the angles.
+pub fn z_of(r: &dyn Response, t: &[f64]) -> Vec<f64> {
+    t.iter().map(|&x| r.z(x)).collect()
+}
+
+/// `psi` of a response at the angles.
+pub fn psi_of(r: &dyn Response, t: &[f64]) -> Vec<f64> {
+    t.iter().map(|&x| r.psi(x)).collect()
+}
+
+/// 257 angles over `[-pi, pi]` (including `0` and `+-pi`) plus both sides of the load: for
+/// checks of conditions at the load and the ends, not for accuracy claims.
 pub fn thetas() -> Vec<f64> {
     let n = 256;
     let mut t: Vec<f64> = (0..=n)
@@ -28,60 +93,56 @@ pub fn thetas() -> Vec<f64> {
     t
 }
 
-pub fn coefficients(alpha2: f64, wbar2: f64, kbar: f64, pstar: f64) -> Coefficients {
-    Coefficients::new(&Groups::new(alpha2, wbar2, kbar, pstar).expect("valid groups"))
+/// The fractional part of the golden ratio: offsets by multiples of it never repeat.
+const GOLDEN: f64 = 0.618_033_988_749_894_9;
+
+/// 320 angles spread over `(-pi, pi)`, each shifted off the uniform grid by an irrational
+/// fraction of its cell (`pi (2 (i + 1/2 + 0.4 (frac(i phi) - 1/2)) / 320 - 1)`): never `0`,
+/// `+-pi` or a dyadic fraction of `pi`, where collocation meshes start.
+pub fn dense_angles() -> Vec<f64> {
+    let n = 320;
+    (0..n)
+        .map(|i| {
+            let shift = 0.5 + 0.4 * ((i as f64 * GOLDEN).fract() - 0.5);
+            -PI + 2.0 * PI * (i as f64 + shift) / n as f64
+        })
+        .collect()
 }
 
-/// Solver tolerance of the agreement tests: a decade below the tightest agreement they assert
-/// (1e-10), since the solver's tolerance bounds each route's own error, and two routes' errors add.
-pub const TEST_TOL: f64 = 1e-11;
+/// The least number of angles an accuracy check uses.
+pub const MIN_ANGLES: usize = 257;
 
-pub fn solve(c: &Coefficients, route: Route, geometry: Geometry) -> RingSolution {
-    let opts = RouteOptions {
-        tol: TEST_TOL,
-        ..RouteOptions::default()
-    };
-    solve_route(c, route, geometry, &opts).unwrap_or_else(|e| panic!("{route:?} {geometry:?}: {e}"))
+/// [`dense_angles`] without those within `1e-6` of a mesh point of any of the solutions (or
+/// of its mirror image, for the half ring), so that the error measured there is an off-mesh
+/// error; at least [`MIN_ANGLES`] remain (asserted).
+pub fn off_mesh_angles(solutions: &[&RingSolution]) -> Vec<f64> {
+    let meshes: Vec<Vec<f64>> = solutions.iter().map(|s| s.mesh_angles()).collect();
+    let t: Vec<f64> = dense_angles()
+        .into_iter()
+        .filter(|&x| {
+            meshes
+                .iter()
+                .flatten()
+                .all(|m| (x - m).abs() > 1e-6 && (x + m).abs() > 1e-6)
+        })
+        .collect();
+    assert!(t.len() >= MIN_ANGLES, "only {} off-mesh angles", t.len());
+    t
 }
 
-pub fn z_of(s: &RingSolution, t: &[f64]) -> Vec<f64> {
-    t.iter().map(|&x| s.z(x)).collect()
-}
-
-pub fn psi_of(s: &RingSolution, t: &[f64]) -> Vec<f64> {
-    t.iter().map(|&x| s.psi(x)).collect()
-}
-
+/// Eq. 15's `z` at the angles.
 pub fn eq15(c: &Coefficients, t: &[f64]) -> Vec<f64> {
-    let e = Eq15::new(c).expect("Eq. 15 applies");
-    t.iter().map(|&x| e.z(x)).collect()
+    z_of(&analytic::Eq15::new(c).expect("Eq. 15 applies"), t)
 }
 
+/// The complete ring's closed form, `z` and `psi` at the angles.
 pub fn ring_closed(c: &Coefficients, t: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    let r = RingClosed::new(c).expect("the closed form applies");
-    (
-        t.iter().map(|&x| r.z(x)).collect(),
-        t.iter().map(|&x| r.psi(x)).collect(),
-    )
+    let r = analytic::RingClosed::new(c).expect("the closed form applies");
+    (z_of(&r, t), psi_of(&r, t))
 }
 
+/// The complete ring's series (relative tolerance 1e-15), `z` and `psi` at the angles.
 pub fn ring_series(c: &Coefficients, t: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    let s = RingSeries::with_relative_tolerance(c, 1e-15).expect("the series applies");
-    t.iter().map(|&x| s.z_psi(x)).unzip()
+    let s = analytic::RingSeries::with_relative_tolerance(c, 1e-15).expect("the series applies");
+    (z_of(&s, t), psi_of(&s, t))
 }
-
-/// The complete-ring collocation routes: Eq. 6 and Eq. 5, two regions and half ring.
-pub const RING_ROUTES: [(Route, Geometry); 4] = [
-    (Route::CompleteRing, Geometry::TwoRegion),
-    (Route::CompleteRing, Geometry::HalfRing),
-    (Route::Coupled, Geometry::TwoRegion),
-    (Route::Coupled, Geometry::HalfRing),
-];
-
-/// Agreement required of `colloc-dodge` with `eq15`.
-pub const DODGE_AGREEMENT: f64 = 1e-9;
-/// Agreement required among the complete-ring routes.
-pub const RING_AGREEMENT: f64 = 1e-10;
-/// Agreement required of `psi` recovered from an Eq. 6 solution by integrating the first of
-/// Eqs. 5 (it inherits `z`'s error, amplified by about `pi A2 / A3`, and `z^'''`'s).
-pub const PSI_FROM_Z_AGREEMENT: f64 = 1e-9;

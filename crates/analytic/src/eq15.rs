@@ -2,15 +2,16 @@
 
 use crate::error::AnalyticError;
 use crate::roots::CubicRoots;
-use crate::util::{reduce_angle, side_of, vanishes, Jet, Side};
+use crate::util::vanishes;
 use num_complex::Complex64;
 use shell::Coefficients;
+use shell::{reduce_angle, Jet, LoadSide as Side, Method, Response};
 use std::f64::consts::PI;
 
-const METHOD: &str = "eq15";
+const METHOD: Method = Method::Eq15;
 
 /// Dodge's Eq. 15 (with the constants of Eq. 14), the solution of Eq. 6 under the Dodge closure
-/// (MATH.md section 5):
+/// (docs/MATH.md section 5):
 ///
 /// ```text
 /// z(theta1) = C1 cos(b1 theta1) + e^{-a2 theta1} [C5 cos(b2 theta1) + C6 sin(b2 theta1)] + z_p,  0 < theta1 < pi  (15a)
@@ -38,7 +39,7 @@ impl Eq15 {
     /// [`AnalyticError::Static`] at `Omega = 0`, [`AnalyticError::NotSubcritical`] at or past the
     /// critical speed, [`AnalyticError::Resonance`] if `sin(pi b1) = 0` to rounding.
     pub fn new(c: &Coefficients) -> Result<Self, AnalyticError> {
-        let roots = CubicRoots::for_method(c, METHOD)?;
+        let roots = CubicRoots::new(c, METHOD)?;
         let (b1, a2, b2) = (roots.b1, roots.a2, roots.b2);
         let sin_b1 = (PI * b1).sin();
         if vanishes(sin_b1, PI * b1) {
@@ -90,7 +91,7 @@ impl Eq15 {
         let [c1, _c2, c3, c4, c5, c6] = self.c;
         let (b1, q) = (self.roots.b1, self.roots.q2_sqrt());
         // Near field: Re(w e^{-+q t}) with w = C5 + i C6 (right) or C3 - i C4 (left).
-        let (w, rate) = match side_of(t, side) {
+        let (w, rate) = match side.of(t) {
             Side::Right => (Complex64::new(c5, c6), -q),
             Side::Left => (Complex64::new(c3, -c4), q),
         };
@@ -109,6 +110,33 @@ impl Eq15 {
         out
     }
 
+    /// The tangential displacement `psi(theta1)` that goes with Eq. 15, from the first of
+    /// Eqs. 5a integrated from `psi(0) = 0` (`docs/MATH.md` section 7.1):
+    ///
+    /// ```text
+    /// A3 psi(t) = -(z'''(t) - z'''(0+)) - A1 (z'(t) - z'(0+)) - A2 int_0^t (z - z_p),   t > 0
+    /// int_0^t (z - z_p) = C1 sin(b1 t)/b1 + Re[(C5 + i C6)(1 - e^{-q t})/q],   q = a2 + i b2
+    /// ```
+    ///
+    /// and `psi` odd. It does not close: `psi(pi) - psi(-pi)` is [`Eq15::closure_gap`].
+    pub fn psi(&self, theta: f64) -> f64 {
+        let t = reduce_angle(theta);
+        let u = t.abs();
+        let c = &self.coefficients;
+        let at = self.derivatives_on(u, Side::Right);
+        let at0 = self.derivatives_on(0.0, Side::Right);
+        let r = &self.roots;
+        let q = r.q2_sqrt();
+        let w = Complex64::new(self.c[4], self.c[5]);
+        let integral = self.c[0] * (r.b1 * u).sin() / r.b1 + (w * (1.0 - (-q * u).exp()) / q).re;
+        let psi = (-(at[3] - at0[3]) - c.a1 * (at[1] - at0[1]) - c.a2 * integral) / c.a3;
+        if t < 0.0 {
+            -psi
+        } else {
+            psi
+        }
+    }
+
     /// The integral of `z` over the ring `(-pi, pi)`, in closed form:
     /// `2 C1 sin(pi b1)/b1 + 2 Re[(C5 + i C6)(1 - e^{-pi q})/q] + 2 pi z_p`, `q = a2 + i b2`.
     pub fn integral_of_z(&self) -> f64 {
@@ -121,10 +149,34 @@ impl Eq15 {
         2.0 * (long + near + PI * self.z_particular())
     }
 
-    /// The tangential closure gap (MATH.md section 7), the integral of `psi'` around the ring,
+    /// The tangential closure gap (docs/MATH.md section 7), the integral of `psi'` around the ring,
     /// by [`Coefficients::closure_gap`]. Nonzero: Eq. 15 is not a single-valued ring.
     pub fn closure_gap(&self) -> f64 {
         self.coefficients
             .closure_gap(self.integral_of_z(), self.derivatives(PI)[3])
+    }
+}
+
+impl Response for Eq15 {
+    fn method(&self) -> Method {
+        METHOD
+    }
+    fn coefficients(&self) -> &Coefficients {
+        &self.coefficients
+    }
+    fn z(&self, theta: f64) -> f64 {
+        Eq15::z(self, theta)
+    }
+    fn psi(&self, theta: f64) -> f64 {
+        Eq15::psi(self, theta)
+    }
+    fn integral_of_z(&self) -> f64 {
+        Eq15::integral_of_z(self)
+    }
+    fn closure_gap(&self) -> f64 {
+        Eq15::closure_gap(self)
+    }
+    fn z_derivative_on(&self, theta: f64, order: usize, side: Side) -> Option<f64> {
+        self.derivatives_on(theta, side).get(order).copied()
     }
 }

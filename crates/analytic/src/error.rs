@@ -1,6 +1,6 @@
 //! The typed error of the closed forms.
 
-use shell::Regime;
+use shell::{Method, Regime};
 
 /// Why a closed form or the series could not be built. Never a NaN: every input outside a
 /// formula's range of validity gives one of these.
@@ -15,22 +15,25 @@ pub enum AnalyticError {
     )]
     Static {
         /// The closed form that refused.
-        method: &'static str,
+        method: Method,
     },
     /// At or past the critical speed: the cubic (Eq. 10) no longer has one negative real root
     /// and a complex pair.
     #[error(
-        "{method}: the cubic (Eq. 10) is {regime} (discriminant {discriminant:e} must be < 0, \
-         i.e. below the critical speed); this closed form needs one negative root and a \
-         complex pair"
+        "{method}: wbar^2 = {wbar2:e} is at or past the ring's first critical speed \
+         (wbar_c^2 = {critical_wbar2:e}; the cubic, Eq. 10, is {regime}); this closed form needs one negative root and a complex pair"
     )]
     NotSubcritical {
         /// The closed form that refused.
-        method: &'static str,
+        method: Method,
         /// The classification found.
         regime: Regime,
-        /// The discriminant of the cubic.
+        /// The discriminant of the cubic at this speed.
         discriminant: f64,
+        /// The speed group `wbar^2`.
+        wbar2: f64,
+        /// The ring's first critical `wbar^2` (`docs/MATH.md` section 3.2).
+        critical_wbar2: f64,
     },
     /// `sinh(pi q) = 0` to rounding for a root `q = i b`: the long wave `cos(b theta)` fits the
     /// ring exactly and the closed form is at a resonance.
@@ -40,16 +43,18 @@ pub enum AnalyticError {
     )]
     Resonance {
         /// The closed form that refused.
-        method: &'static str,
+        method: Method,
         /// The imaginary part `b` of the root `q = a + i b` whose `sinh(pi q)` vanishes.
         wavenumber: f64,
     },
-    /// The modal stiffness `D(n)` of the complete ring vanishes to rounding (MATH.md section 6).
+    /// The modal stiffness `D(n)` of the complete ring vanishes to rounding (docs/MATH.md section 6).
     #[error(
-        "ring-series: the modal stiffness D({n}) = {stiffness:e} vanishes to rounding: the \
+        "{method}: the modal stiffness D({n}) = {stiffness:e} vanishes to rounding: the \
          complete ring is at a modal resonance"
     )]
     ModalResonance {
+        /// The method that refused (the series).
+        method: Method,
         /// The wavenumber.
         n: u64,
         /// `(n^2 - mu^2) D(n)`, the value found (free of the pole at `n = mu`).
@@ -63,9 +68,11 @@ pub enum AnalyticError {
     },
     /// Meeting the tolerance would need more terms than the limit.
     #[error(
-        "ring-series: tolerance {tol:e} needs more than {limit} terms; ask for a looser tolerance"
+        "{method}: tolerance {tol:e} needs more than {limit} terms; ask for a looser tolerance"
     )]
     TooManyTerms {
+        /// The method that refused (the series).
+        method: Method,
         /// The tolerance requested.
         tol: f64,
         /// The term limit.

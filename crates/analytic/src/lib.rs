@@ -1,12 +1,12 @@
 //! # analytic: closed forms of Dodge's ring
 //!
 //! Three answers to the point-loaded spinning ring of the `shell` crate (Dodge 1965, SAE 650491;
-//! equations corrected in MATH.md), each evaluating `z = w/a0` with its derivatives:
+//! equations corrected in docs/MATH.md), each evaluating `z = w/a0` with its derivatives:
 //!
 //! - [`Eq15`]: Eq. 15 as published (the Dodge closure; constants from Eq. 14), on the roots of the
 //!   cubic Eq. 10 ([`CubicRoots`]). Meets Eqs. 13a-f and Eq. 6, but its tangential displacement
 //!   does not close around the ring ([`Eq15::closure_gap`]).
-//! - [`RingClosed`]: the complete, single-valued ring in closed form (MATH.md section 6), with
+//! - [`RingClosed`]: the complete, single-valued ring in closed form (docs/MATH.md section 6), with
 //!   `psi`; all six jump conditions at the load and periodicity of `z..z^V`.
 //! - [`RingSeries`]: the Fourier series of the coupled system (Eq. 5a), Kummer-accelerated, with a
 //!   rigorous truncation bound, valid at `Omega = 0` too.
@@ -15,15 +15,15 @@
 //! The complete ring is the model's answer: [`RingClosed`] below the critical speed (fast, exact
 //! to rounding), [`RingSeries`] at rest or past the critical speed. [`Eq15`] reproduces the
 //! paper; it exceeds the complete ring's load-point deflection by about 7% at 400 rpm for the
-//! paper's model (MATH.md section 7).
+//! paper's model (docs/MATH.md section 7).
 //!
 //! ## Limitations
 //! Outside a formula's range each constructor returns an [`AnalyticError`], never NaN: `Omega = 0`
 //! and at or past the critical speed for the closed forms; modal resonances for all.
-//! Angles are reduced to `[-pi, pi]`; at `theta1 = 0` the derivatives are one-sided ([`Side`]).
+//! Angles are reduced to `[-pi, pi]`; at `theta1 = 0` the derivatives are one-sided ([`LoadSide`]).
 //!
 //! ## References
-//! Dodge (1965), Eqs. 6-15; MATH.md sections 3-7.
+//! Dodge (1965), Eqs. 6-15; docs/MATH.md sections 3-7.
 //!
 //! ## Example
 //! ```
@@ -44,6 +44,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 mod eq15;
 mod error;
 mod ring_closed;
@@ -56,4 +58,4 @@ pub use error::AnalyticError;
 pub use ring_closed::RingClosed;
 pub use roots::CubicRoots;
 pub use series::{RingSeries, MAX_TERMS};
-pub use util::{reduce_angle, Jet, Side};
+pub use shell::{reduce_angle, Jet, LoadSide};

@@ -2,12 +2,13 @@
 
 use crate::error::AnalyticError;
 use crate::roots::CubicRoots;
-use crate::util::{expm1, reduce_angle, side_of, vanishes, Jet, Side};
+use crate::util::{expm1, vanishes};
 use num_complex::Complex64;
 use shell::Coefficients;
+use shell::{reduce_angle, Jet, LoadSide as Side, Method, Response};
 use std::f64::consts::PI;
 
-const METHOD: &str = "ring-closed";
+const METHOD: Method = Method::RingClosed;
 
 /// One root's contribution: `-d_j cosh(q_j (|t| - pi)) / sinh(pi q_j)` and its `psi` partner.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,7 +21,7 @@ struct Mode {
     ratio: Complex64,
 }
 
-/// The complete-ring closure (MATH.md sections 5-6): the solution of Eq. 6 with the six jumps
+/// The complete-ring closure (docs/MATH.md sections 5-6): the solution of Eq. 6 with the six jumps
 /// `[z] = [z'] = [z''] = 0, [z'''] = 2 P*, [z''''] = 0, [z^V] = -2 A1 P*` at the load and
 /// periodicity `z^(k)(pi) = z^(k)(-pi)`, k = 0..5:
 ///
@@ -49,7 +50,7 @@ impl RingClosed {
     /// [`AnalyticError::NotSubcritical`] at or past the critical speed,
     /// [`AnalyticError::Resonance`] where `sinh(pi q_j) = 0` to rounding.
     pub fn new(c: &Coefficients) -> Result<Self, AnalyticError> {
-        let roots = CubicRoots::for_method(c, METHOD)?;
+        let roots = CubicRoots::new(c, METHOD)?;
         let p = c.pstar;
         let mut integral = 2.0 * PI * c.z_particular();
         let big_q = [Complex64::new(roots.q1, 0.0), roots.q2];
@@ -143,7 +144,7 @@ impl RingClosed {
     pub fn derivatives_on(&self, theta: f64, side: Side) -> Jet {
         let t = reduce_angle(theta);
         let raw = self.raw(t.abs());
-        let left = side_of(t, side) == Side::Left;
+        let left = side.of(t) == Side::Left;
         let mut out = [0.0; 7];
         for (k, o) in out.iter_mut().enumerate() {
             *o = if left && k % 2 == 1 { -raw[k] } else { raw[k] };
@@ -167,7 +168,7 @@ impl RingClosed {
     pub fn psi_derivatives_on(&self, theta: f64, side: Side) -> Jet {
         let t = reduce_angle(theta);
         let raw = self.raw_psi(t.abs());
-        let left = side_of(t, side) == Side::Left;
+        let left = side.of(t) == Side::Left;
         let mut out = [0.0; 7];
         for (k, o) in out.iter_mut().enumerate() {
             *o = if left && k % 2 == 0 { -raw[k] } else { raw[k] };
@@ -181,10 +182,34 @@ impl RingClosed {
         self.integral
     }
 
-    /// The tangential closure gap (MATH.md section 7) by [`Coefficients::closure_gap`]: zero to
+    /// The tangential closure gap (docs/MATH.md section 7) by [`Coefficients::closure_gap`]: zero to
     /// rounding, the ring being single-valued.
     pub fn closure_gap(&self) -> f64 {
         self.coefficients
             .closure_gap(self.integral, self.derivatives(PI)[3])
+    }
+}
+
+impl Response for RingClosed {
+    fn method(&self) -> Method {
+        METHOD
+    }
+    fn coefficients(&self) -> &Coefficients {
+        &self.coefficients
+    }
+    fn z(&self, theta: f64) -> f64 {
+        RingClosed::z(self, theta)
+    }
+    fn psi(&self, theta: f64) -> f64 {
+        RingClosed::psi(self, theta)
+    }
+    fn integral_of_z(&self) -> f64 {
+        self.integral
+    }
+    fn closure_gap(&self) -> f64 {
+        RingClosed::closure_gap(self)
+    }
+    fn z_derivative_on(&self, theta: f64, order: usize, side: Side) -> Option<f64> {
+        self.derivatives_on(theta, side).get(order).copied()
     }
 }

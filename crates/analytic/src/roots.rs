@@ -3,7 +3,7 @@
 use crate::error::AnalyticError;
 use crate::util::sqrt;
 use num_complex::Complex64;
-use shell::{Coefficients, Regime};
+use shell::{Coefficients, Method, Regime};
 
 /// The roots of `Q^3 + H1 Q^2 + H2 Q - H3 = 0` (Eq. 10) in the subcritical regime: one negative
 /// real root `Q1 = -b1^2` and a complex pair `Q2 = (a2 + i b2)^2` (the one with `Im Q2 > 0`),
@@ -33,19 +33,13 @@ pub struct CubicRoots {
 }
 
 impl CubicRoots {
-    /// The roots for the coefficients `c`, refusing anything but the subcritical regime.
+    /// The roots for the coefficients `c`, computed for `method` (named in the errors),
+    /// refusing anything but the subcritical regime.
     ///
     /// # Errors
     /// [`AnalyticError::Static`] at `Omega = 0`; [`AnalyticError::NotSubcritical`] at or past the
-    /// critical speed (by the sign of the discriminant, or if rounding leaves no complex pair).
-    pub fn new(c: &Coefficients) -> Result<Self, AnalyticError> {
-        Self::for_method(c, "roots")
-    }
-
-    pub(crate) fn for_method(
-        c: &Coefficients,
-        method: &'static str,
-    ) -> Result<Self, AnalyticError> {
+    /// first critical speed ([`shell::Regime`]), or if rounding leaves no complex pair.
+    pub fn new(c: &Coefficients, method: Method) -> Result<Self, AnalyticError> {
         let discriminant = c.discriminant();
         let regime = c.regime();
         match regime {
@@ -56,6 +50,8 @@ impl CubicRoots {
                     method,
                     regime,
                     discriminant,
+                    wbar2: c.wbar2,
+                    critical_wbar2: c.critical_wbar2.unwrap_or(1.0),
                 })
             }
         }
@@ -63,6 +59,8 @@ impl CubicRoots {
             method,
             regime: Regime::Supercritical,
             discriminant,
+            wbar2: c.wbar2,
+            critical_wbar2: c.critical_wbar2.unwrap_or(1.0),
         };
         let q1 = polish_real(c, real_root(c.h1, c.h2, c.h3));
         if q1.is_nan() || q1 >= 0.0 {

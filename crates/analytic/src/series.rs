@@ -2,15 +2,16 @@
 //! truncation bound and Kummer acceleration.
 
 use crate::error::AnalyticError;
-use crate::util::{expm1, reduce_angle, sqrt, Sum};
+use crate::util::{expm1, sqrt, Sum};
 use num_complex::Complex64;
 use shell::Coefficients;
+use shell::{reduce_angle, Method, Response};
 use std::f64::consts::PI;
 
 /// The largest number of terms [`RingSeries::new`] will use.
 pub const MAX_TERMS: u64 = 10_000_000;
 
-/// The Fourier series of the coupled system (MATH.md section 6), independent of Eq. 6:
+/// The Fourier series of the coupled system (docs/MATH.md section 6), independent of Eq. 6:
 ///
 /// ```text
 /// z(theta1)   = A4/A2 + (P*/pi) [ 1/A2 + 2 sum_{n>=1} cos(n theta1) / D(n) ]
@@ -134,6 +135,7 @@ impl RingSeries {
             while !ok(hi) {
                 if hi >= MAX_TERMS {
                     return Err(AnalyticError::TooManyTerms {
+                        method: Method::RingSeries,
                         tol,
                         limit: MAX_TERMS,
                     });
@@ -196,6 +198,7 @@ impl RingSeries {
             let scale = n4 * n2 + (c.a1 + c.mu2) * n4 + b.abs() * n2 + c.mu2 * c.a2;
             if pn.is_nan() || pn.abs() <= 64.0 * f64::EPSILON * scale {
                 return Err(AnalyticError::ModalResonance {
+                    method: Method::RingSeries,
                     n: k,
                     stiffness: pn,
                 });
@@ -273,9 +276,30 @@ impl RingSeries {
         2.0 * PI * c.a4 / c.a2 + 2.0 * c.pstar / c.a2
     }
 
-    /// The tangential closure gap (MATH.md section 7) by [`Coefficients::closure_gap`], with
+    /// The tangential closure gap (docs/MATH.md section 7) by [`Coefficients::closure_gap`], with
     /// `z'''(pi) = 0` (every term of the series has `sin(n pi) = 0`): zero to rounding.
     pub fn closure_gap(&self) -> f64 {
         self.coefficients.closure_gap(self.integral_of_z(), 0.0)
+    }
+}
+
+impl Response for RingSeries {
+    fn method(&self) -> Method {
+        Method::RingSeries
+    }
+    fn coefficients(&self) -> &Coefficients {
+        &self.coefficients
+    }
+    fn z(&self, theta: f64) -> f64 {
+        RingSeries::z(self, theta)
+    }
+    fn psi(&self, theta: f64) -> f64 {
+        RingSeries::psi(self, theta)
+    }
+    fn integral_of_z(&self) -> f64 {
+        RingSeries::integral_of_z(self)
+    }
+    fn closure_gap(&self) -> f64 {
+        RingSeries::closure_gap(self)
     }
 }

@@ -1,44 +1,6 @@
 //! Small numerical helpers shared by the closed forms.
 
 use num_complex::Complex64;
-use std::f64::consts::PI;
-
-/// Which side of the load point a one-sided derivative is taken on (matters only at
-/// `theta1 = 0`, where `z'''` and `z^V` jump).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Side {
-    /// `theta1 -> 0-`.
-    Left,
-    /// `theta1 -> 0+`.
-    Right,
-}
-
-/// `z` and its derivatives `z', ..., z^VI` at one point (index = order). The sixth is included so
-/// that Eq. 6 can be checked.
-pub type Jet = [f64; 7];
-
-/// Reduces an angle to `[-pi, pi]` (values already there are returned unchanged, so `+-pi` stay
-/// distinct).
-pub fn reduce_angle(theta: f64) -> f64 {
-    if (-PI..=PI).contains(&theta) {
-        theta
-    } else {
-        let r = theta - 2.0 * PI * (theta / (2.0 * PI)).round();
-        r.clamp(-PI, PI)
-    }
-}
-
-/// The side of the load a reduced angle lies on: `theta > 0` is `Right`, `theta < 0` is `Left`,
-/// and `theta == 0` takes `side`.
-pub(crate) fn side_of(theta: f64, side: Side) -> Side {
-    if theta > 0.0 {
-        Side::Right
-    } else if theta < 0.0 {
-        Side::Left
-    } else {
-        side
-    }
-}
 
 /// `e^w - 1` without cancellation for small `|w|`.
 pub(crate) fn expm1(w: Complex64) -> Complex64 {

@@ -3,7 +3,7 @@
 
 mod common;
 
-use analytic::{Eq15, Side};
+use analytic::{Eq15, LoadSide as Side};
 use common::{assert_close, interior_angles, jet_scale, ode6_residual, paper, paper_speed_sweep};
 use std::f64::consts::PI;
 

@@ -3,7 +3,7 @@
 
 mod common;
 
-use analytic::{Eq15, RingClosed, RingSeries, Side};
+use analytic::{Eq15, LoadSide as Side, RingClosed, RingSeries};
 use common::{jet_scale, ode6_residual};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -20,7 +20,7 @@ fn ring() -> impl Strategy<Value = (f64, f64, f64)> {
 /// Subcritical groups: `wbar^2` a fraction `f` of the critical value.
 fn subcritical(alpha2: f64, kbar: f64, pstar: f64, f: f64) -> Option<Groups> {
     let g = Groups::new(alpha2, 1e-9, kbar, pstar).ok()?;
-    let wc = critical_wbar2(&g)?;
+    let wc = critical_wbar2(&g).ok()?;
     g.with_wbar2(f * wc).ok()
 }
 

@@ -13,7 +13,7 @@ const REL: f64 = 1e-12;
 fn roots_and_particular_solution_match_reference() {
     for case in reference_cases() {
         let c = Coefficients::new(&case.groups);
-        let r = CubicRoots::new(&c).unwrap();
+        let r = CubicRoots::new(&c, shell::Method::Eq15).unwrap();
         assert_rel("b1", r.b1, case.b1, REL);
         assert_rel("a2", r.a2, case.a2, REL);
         assert_rel("b2", r.b2, case.b2, REL);

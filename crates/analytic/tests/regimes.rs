@@ -11,17 +11,19 @@ fn static_ring_is_refused_by_the_closed_forms() {
     let c = paper(0.0, -1.0);
     assert_eq!(c.regime(), Regime::Static);
     assert!(matches!(
-        CubicRoots::new(&c),
+        CubicRoots::new(&c, shell::Method::Eq15),
         Err(AnalyticError::Static { .. })
     ));
     assert!(matches!(
         Eq15::new(&c),
-        Err(AnalyticError::Static { method: "eq15" })
+        Err(AnalyticError::Static {
+            method: shell::Method::Eq15
+        })
     ));
     assert!(matches!(
         RingClosed::new(&c),
         Err(AnalyticError::Static {
-            method: "ring-closed"
+            method: shell::Method::RingClosed
         })
     ));
     assert!(RingSeries::new(&c, 1e-16).is_ok());

@@ -3,7 +3,7 @@
 
 mod common;
 
-use analytic::{RingClosed, Side};
+use analytic::{LoadSide as Side, RingClosed};
 use common::{assert_close, interior_angles, jet_scale, ode6_residual, paper, paper_speed_sweep};
 use std::f64::consts::PI;
 

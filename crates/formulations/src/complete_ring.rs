@@ -125,7 +125,7 @@ pub(crate) fn collect(rows: impl IntoIterator<Item = (Vec<Term>, f64)>) -> Linea
         })
 }
 
-/// The twelve conditions of the complete ring for Eq. 6 on `[-pi, 0, pi]` (MATH.md sections 4
+/// The twelve conditions of the complete ring for Eq. 6 on `[-pi, 0, pi]` (docs/MATH.md sections 4
 /// and 5): the six jumps at the load derived from Eq. 5 with the delta load,
 ///
 /// ```text
@@ -147,7 +147,7 @@ pub fn two_region_conditions(c: &Coefficients, scale: f64) -> LinearConditions {
     )
 }
 
-/// The six conditions of the even half ring `[0, pi]` for Eq. 6 (MATH.md section 5):
+/// The six conditions of the even half ring `[0, pi]` for Eq. 6 (docs/MATH.md section 5):
 /// `z'(0+) = 0, z'''(0+) = P*, z^V(0+) = -A1 P*` (half of each jump, `z` being even) and
 /// `z'(pi) = z'''(pi) = z^V(pi) = 0` (odd derivatives of an even periodic function), in the
 /// stretched angle `x = scale * theta1` (on `[0, scale * pi]`).

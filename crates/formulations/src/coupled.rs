@@ -4,7 +4,7 @@ use crate::complete_ring::{collect, fixed, jump, periodic};
 use bvp::{Endpoint, LinearConditions, OdeSystem, Term};
 use shell::Coefficients;
 
-/// Eq. 5 (corrected, MATH.md section 2) away from the load, as a `bvp` system with components
+/// Eq. 5 (corrected, docs/MATH.md section 2) away from the load, as a `bvp` system with components
 /// `z` (order 4) and `psi` (order 2), state `(z, z', z'', z''', psi, psi')`:
 ///
 /// ```text
@@ -100,7 +100,7 @@ impl OdeSystem for Eq5 {
     }
 }
 
-/// The thirteen conditions of the coupled ring on `[-pi, 0, pi]` (MATH.md section 6), for
+/// The thirteen conditions of the coupled ring on `[-pi, 0, pi]` (docs/MATH.md section 6), for
 /// [`Eq5::with_gauge`]: at the load `[z] = [z'] = [z''] = 0`, `[z'''] = 2 P*` (13a-d) and
 /// `[psi] = [psi'] = 0`; all six state values periodic at `+-pi` (13e-f and four more); and
 /// the gauge `psi(0+) = 0`.

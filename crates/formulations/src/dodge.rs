@@ -6,7 +6,7 @@ use bvp::{Endpoint, LinearConditions, Term};
 use num_complex::Complex64;
 use shell::Coefficients;
 
-/// The twelve conditions of the Dodge closure on `[-pi, 0, pi]` (MATH.md section 5), whose
+/// The twelve conditions of the Dodge closure on `[-pi, 0, pi]` (docs/MATH.md section 5), whose
 /// solution of Eq. 6 is Eq. 15 (with the constants of Eq. 14):
 ///
 /// - 13a-d at the load: `[z] = [z'] = [z''] = 0`, `[z'''] = 2 P*`;
@@ -37,7 +37,7 @@ pub fn conditions(c: &Coefficients, modes: &Modes, scale: f64) -> LinearConditio
 }
 
 /// The Dodge closure with the growing modes' conditions at the load (`0+` and `0-`), literally
-/// as MATH.md section 5 states it. Mathematically the same problem as [`conditions`], but
+/// as docs/MATH.md section 5 states it. Mathematically the same problem as [`conditions`], but
 /// ill-conditioned (condition number of order `e^{2 a2 pi}`); kept to document that choice.
 pub fn conditions_at_load(c: &Coefficients, modes: &Modes, scale: f64) -> LinearConditions {
     build(c, modes, scale, Endpoint::start(1), Endpoint::end(0))

@@ -1,7 +1,7 @@
 //! The typed error of the collocation routes.
 
 use bvp::BvpError;
-use shell::Regime;
+use shell::{Method, Regime};
 
 /// Why a collocation route could not give an answer. Never a NaN: every input outside a route's
 /// range, and every failure of the solver, gives one of these.
@@ -12,27 +12,30 @@ pub enum FormulationError {
     /// `z = const` and the sixth-order problem is singular. The coupled Eq. 5 route is regular
     /// there.
     #[error(
-        "{route}: Omega = 0 (wbar^2 = 0) makes Eq. 6 singular (H3 = 0: the uniform mode z = \
+        "{method}: Omega = 0 (wbar^2 = 0) makes Eq. 6 singular (H3 = 0: the uniform mode z = \
          const is free); use the coupled Eq. 5 route (colloc-coupled) for the ring at rest"
     )]
     Static {
-        /// The route that refused.
-        route: &'static str,
+        /// The method that refused.
+        method: Method,
     },
     /// The Dodge closure needs the subcritical roots (an imaginary pair `+-i b1` and two complex
     /// pairs off the imaginary axis); at or past the critical speed they do not exist.
     #[error(
-        "{route}: the characteristic cubic (Eq. 10) is {regime} (discriminant {discriminant:e} \
-         must be < 0, i.e. below the critical speed); the Dodge closure needs modes that grow \
-         and decay away from the load"
+        "{method}: wbar^2 = {wbar2:e} is at or past the ring's first critical speed \
+         (wbar_c^2 = {critical_wbar2:e}; the cubic, Eq. 10, is {regime}); the Dodge closure needs modes that grow and decay away from the load"
     )]
     NotSubcritical {
-        /// The route that refused.
-        route: &'static str,
+        /// The method that refused.
+        method: Method,
         /// The classification found.
         regime: Regime,
-        /// The discriminant of the cubic.
+        /// The discriminant of the cubic at this speed.
         discriminant: f64,
+        /// The speed group `wbar^2`.
+        wbar2: f64,
+        /// The ring's first critical `wbar^2` (`docs/MATH.md` section 3.2).
+        critical_wbar2: f64,
     },
     /// The companion-matrix eigensolver failed.
     #[error("colloc-dodge: the eigensolver of the 6x6 companion matrix failed: {reason}")]
@@ -43,33 +46,33 @@ pub enum FormulationError {
     /// The boundary-value problem is singular or too ill-conditioned to trust at these data:
     /// the ring is at (or numerically at) a modal resonance `D(n) = 0` or the critical speed.
     #[error(
-        "{route}: the boundary-value problem is singular at these data (condition estimate \
+        "{method}: the boundary-value problem is singular at these data (condition estimate \
          {condition_estimate:e} on {intervals} subintervals); nearest modal resonance: n = \
          {nearest_mode}, relative modal stiffness D(n)/A2 = {relative_modal_stiffness:e}"
     )]
     Singular {
-        /// The route that failed.
-        route: &'static str,
+        /// The method that failed.
+        method: Method,
         /// The solver's condition estimate (infinite for an exactly zero pivot).
         condition_estimate: f64,
         /// Mesh size when the singularity was detected.
         intervals: usize,
-        /// The wavenumber `n` with the smallest `|D(n)|` (MATH.md section 6), `n <= 256`.
+        /// The wavenumber `n` with the smallest `|D(n)|` (docs/MATH.md section 6), `n <= 256`.
         nearest_mode: u32,
         /// `D(n) / A2` at that wavenumber.
         relative_modal_stiffness: f64,
     },
     /// The solver failed (its error estimate did not come down, or Newton diverged) at a speed
     /// where the complete ring is within `1e-4` (relative to `A2`) of a modal resonance
-    /// `D(n) = 0` (MATH.md section 6): the answer is dominated by rounding there.
+    /// `D(n) = 0` (docs/MATH.md section 6): the answer is dominated by rounding there.
     #[error(
-        "{route}: the ring is at a modal resonance (D({nearest_mode})/A2 = \
+        "{method}: the ring is at a modal resonance (D({nearest_mode})/A2 = \
          {relative_modal_stiffness:e}); the boundary-value problem is numerically singular \
          ({source})"
     )]
     Resonance {
-        /// The route that failed.
-        route: &'static str,
+        /// The method that failed.
+        method: Method,
         /// The wavenumber `n` with the smallest `|D(n)|`.
         nearest_mode: u32,
         /// `D(n) / A2` there.
@@ -79,10 +82,10 @@ pub enum FormulationError {
         source: BvpError,
     },
     /// Any other failure of the solver (mesh limit, options out of range, ...).
-    #[error("{route}: {source}")]
+    #[error("{method}: {source}")]
     Solver {
-        /// The route that failed.
-        route: &'static str,
+        /// The method that failed.
+        method: Method,
         /// The solver's error.
         #[source]
         source: BvpError,
@@ -98,18 +101,18 @@ pub enum FormulationError {
         constraint: &'static str,
     },
     /// The route has no form on this geometry (the Dodge closure is stated on two regions).
-    #[error("{route}: {reason}")]
+    #[error("{method}: {reason}")]
     UnsupportedGeometry {
-        /// The route.
-        route: &'static str,
+        /// The method.
+        method: Method,
         /// Why.
         reason: &'static str,
     },
     /// The solver returned, but a derived quantity came out non-finite.
-    #[error("{route}: {quantity} is not finite ({value})")]
+    #[error("{method}: {quantity} is not finite ({value})")]
     NonFinite {
-        /// The route.
-        route: &'static str,
+        /// The method.
+        method: Method,
         /// Which quantity.
         quantity: &'static str,
         /// The value found.

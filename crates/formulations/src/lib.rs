@@ -1,64 +1,68 @@
-//! # The ring as boundary-value problems for the `bvp` collocation solver
+//! # formulations: Dodge's ring as boundary-value problems for the `bvp` collocation solver
 //!
 //! Dodge checked Eq. 15 against a numerical solution of the sixth-order equation set. Here that
-//! check becomes a family of collocation routes, each a [`bvp::Problem`] built from the
-//! [`Coefficients`], solved to a tolerance and compared (in the root package's tests) with the
-//! closed forms of the `analytic` crate:
+//! check becomes three collocation formulations, each a [`bvp::Problem`] built from the model's
+//! [`Coefficients`] (crate `shell`), solved to a tolerance and returned as a [`RingSolution`]
+//! that implements the model's [`shell::Response`]. This crate depends on `shell` and `bvp`
+//! only: it never sees the closed forms of the `analytic` crate, its peer, so the collocation
+//! answers compute their own roots and modes and are an independent check of them.
 //!
-//! | [`Route`] | equations | conditions | answer |
+//! | [`Formulation`] ([`Method`]) | equations | conditions | answer |
 //! |---|---|---|---|
-//! | [`Route::DodgeClosure`] | Eq. 6 on `(-pi, 0)`, `(0, pi)` | 13a-f + modal closure ([`dodge::conditions`]) | Eq. 15 |
-//! | [`Route::CompleteRing`] | Eq. 6 | six jumps at the load + periodicity ([`complete_ring`]) | the single-valued ring |
-//! | [`Route::Coupled`] | Eq. 5, orders (4, 2) | four jumps of `z`, two of `psi`, periodicity, gauge ([`coupled`]) | the single-valued ring, also at `Omega = 0` |
+//! | [`Formulation::DodgeClosure`] (`colloc-dodge`) | Eq. 6 on `(-pi, 0)`, `(0, pi)` | 13a-f + modal closure ([`dodge::conditions`]) | Eq. 15 |
+//! | [`Formulation::CompleteRing`] (`colloc-ring`) | Eq. 6 | six jumps at the load + periodicity ([`complete_ring`]) | the single-valued ring |
+//! | [`Formulation::Coupled`] (`colloc-coupled`) | Eq. 5, orders (4, 2) | four jumps of `z`, two of `psi`, periodicity, gauge ([`coupled`]) | the single-valued ring, also at `Omega = 0` |
 //!
-//! The complete-ring routes also come as the even half ring `[0, pi]` ([`Geometry::HalfRing`]).
+//! The complete-ring formulations also come as the even half ring `[0, pi]`
+//! ([`Geometry::HalfRing`], set in [`CollocationOptions::geometry`]).
 //!
 //! ## Scaling
-//! The Eq. 6 routes solve in the stretched angle `x = L theta1`, `L = `[`eq6_scale`] (3.4 for the
-//! paper's model), which balances the six state components; [`RingSolution`] converts back.
+//! The Eq. 6 formulations solve in the stretched angle `x = L theta1`, `L = `[`eq6_scale`] (3.4
+//! for the paper's model), which balances the six state components; [`RingSolution`] converts
+//! back.
 //!
 //! ## Tolerance
-//! [`RouteOptions::tol`] is passed to the solver as `rtol = tol` and `atol = tol * s`, where
-//! `s = (|P*|/pi) (1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|)` bounds the amplitude of the Fourier
-//! series of `z - z_p` ([`deflection_scale`]), i.e. the size of the load's deflection. The solver
-//! accepts when the estimated error of every `z^(j)`, `j < 6` (and `psi`, `psi'`), is below
-//! `atol + rtol |z^(j)|`: the higher derivatives are hundreds of times larger than `z` and are
-//! held mainly by `rtol`, `z` itself by `atol`, so the error of `z` is about `tol` relative to
-//! its largest value. The agreement measure used in the tests is
-//! `max_theta |z_a - z_b| / max_theta |z_b|`.
+//! [`CollocationOptions::tol`] is passed to the solver as `rtol = tol` and `atol = tol * s`,
+//! where `s = (|P*|/pi) (1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|)` bounds the amplitude of the
+//! Fourier series of `z - z_p` ([`deflection_scale`]), i.e. the size of the load's deflection.
+//! The solver accepts when the estimated error of `z` (and `psi` on the coupled formulation) is
+//! below `atol + rtol |z|`, so the error of `z` is about `tol` relative to its largest value.
 //!
 //! ## Regimes
-//! - `Omega = 0`: the Eq. 6 routes return [`FormulationError::Static`] (Eq. 6 does not fix the
-//!   uniform mode); use [`Route::Coupled`].
-//! - At or past the critical speed the Dodge closure returns
-//!   [`FormulationError::NotSubcritical`]; the complete-ring routes still solve.
-//! - Near a modal resonance `D(n) = 0` or the critical speed, every answer carries the solver's
-//!   condition estimate and the nearest resonance; where the collocation system is singular (or
-//!   its condition estimate exceeds the solver's limit) the route returns
+//! - `Omega = 0`: the Eq. 6 formulations return [`FormulationError::Static`] (Eq. 6 does not
+//!   fix the uniform mode); use [`Formulation::Coupled`].
+//! - At or past the first critical speed (`docs/MATH.md` section 3.2) the Dodge closure returns
+//!   [`FormulationError::NotSubcritical`], also on thick rings where the discriminant of the
+//!   cubic turns negative again; the complete-ring formulations still solve.
+//! - Near a modal resonance `D(n) = 0`, every answer carries the solver's condition estimate
+//!   and the nearest resonance ([`CollocationDiagnostics`]); where the collocation system is
+//!   singular (or its condition estimate exceeds the solver's limit) the solve returns
 //!   [`FormulationError::Singular`]; where the solver fails within [`RESONANCE_WINDOW`] of a
-//!   resonance, [`FormulationError::Resonance`]. No route returns NaN.
+//!   resonance, [`FormulationError::Resonance`]. No solve returns NaN.
 //!
 //! ## Example
 //! ```
-//! use formulations::{solve_route, Geometry, Route, RouteOptions};
-//! use shell::{Coefficients, Groups};
+//! use formulations::{solve, CollocationOptions, Formulation, Geometry};
+//! use shell::{Coefficients, Groups, Response};
 //!
 //! let c = Coefficients::new(&Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0)?);
-//! let opts = RouteOptions::default();
-//! let ring = solve_route(&c, Route::CompleteRing, Geometry::HalfRing, &opts)?;
-//! let coupled = solve_route(&c, Route::Coupled, Geometry::TwoRegion, &opts)?;
-//! let dodge = solve_route(&c, Route::DodgeClosure, Geometry::TwoRegion, &opts)?;
+//! let opts = CollocationOptions::default();
+//! let ring = solve(&c, Formulation::CompleteRing, &opts.on(Geometry::HalfRing))?;
+//! let coupled = solve(&c, Formulation::Coupled, &opts)?;
+//! let dodge = solve(&c, Formulation::DodgeClosure, &opts)?;
 //! // Public case 1 (40-digit reference): the complete ring and Eq. 15 at the load.
 //! assert!((ring.z(0.0) + 0.0030143207106972879).abs() < 1e-12);
 //! assert!((coupled.z(0.0) - ring.z(0.0)).abs() < 1e-12);
 //! assert!((dodge.z(0.0) + 0.0032272215125287003).abs() < 1e-12);
-//! // psi closes around the ring for the complete ring, not for Eq. 15 (MATH.md section 7).
+//! // psi closes around the ring for the complete ring, not for Eq. 15 (docs/MATH.md section 7).
 //! assert!(ring.closure_gap().abs() < 1e-9 && dodge.closure_gap().abs() > 1e-3);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
 //! ## References
-//! Dodge (1965), Eqs. 5, 6-10, 13a-f, 14, 15; MATH.md sections 3-7.
+//! Dodge (1965), Eqs. 5, 6-10, 13a-f, 14, 15; `docs/MATH.md` sections 3-7.
+
+#![warn(missing_docs)]
 
 pub mod complete_ring;
 pub mod coupled;
@@ -71,19 +75,19 @@ pub use complete_ring::{eq6_scale, Eq6};
 pub use coupled::Eq5;
 pub use error::FormulationError;
 pub use modes::Modes;
-pub use solution::{Physical, RingSolution, RouteReport};
+pub use solution::{CollocationDiagnostics, RingSolution};
 
-use bvp::{solve, BvpError, Domain, Problem, Singularity, SolverOptions};
+use bvp::{BvpError, Domain, Problem, Singularity, SolverOptions};
 use serde::Serialize;
-use shell::Coefficients;
-use shell::Regime;
+use shell::{Coefficients, Method, Regime};
 use std::f64::consts::PI;
 
-/// Which boundary-value problem to solve.
+/// Which boundary-value problem to solve: the three forms of the ring for the collocation
+/// solver (each is one collocation [`Method`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 #[non_exhaustive]
-pub enum Route {
+pub enum Formulation {
     /// Eq. 6 with the Dodge closure (13a-f and the modal conditions): reproduces Eq. 15.
     DodgeClosure,
     /// Eq. 6 with the six jumps at the load and periodicity: the single-valued ring.
@@ -92,14 +96,32 @@ pub enum Route {
     Coupled,
 }
 
-impl Route {
-    /// The command-line name: `colloc-dodge`, `colloc-ring`, `colloc-coupled`.
-    pub fn name(self) -> &'static str {
+impl Formulation {
+    /// All three.
+    pub const ALL: [Formulation; 3] = [
+        Formulation::DodgeClosure,
+        Formulation::CompleteRing,
+        Formulation::Coupled,
+    ];
+
+    /// The user-facing method this formulation is: `colloc-dodge`, `colloc-ring`,
+    /// `colloc-coupled`.
+    pub fn method(self) -> Method {
         match self {
-            Route::DodgeClosure => "colloc-dodge",
-            Route::CompleteRing => "colloc-ring",
-            Route::Coupled => "colloc-coupled",
+            Formulation::DodgeClosure => Method::CollocDodge,
+            Formulation::CompleteRing => Method::CollocRing,
+            Formulation::Coupled => Method::CollocCoupled,
         }
+    }
+
+    /// The formulation of a collocation method (`None` for the closed forms).
+    pub fn of(method: Method) -> Option<Self> {
+        Formulation::ALL.into_iter().find(|f| f.method() == method)
+    }
+
+    /// The method's name (`colloc-dodge`, ...).
+    pub fn name(self) -> &'static str {
+        self.method().name()
     }
 }
 
@@ -114,29 +136,37 @@ pub enum Geometry {
     HalfRing,
 }
 
-/// Settings of a route: the tolerance and the number of Gauss points.
+/// Settings of a collocation solve: the tolerance, the Gauss points, the mesh limit and the
+/// domain. The one place their defaults are defined ([`CollocationOptions::DEFAULT`]); the
+/// command line and the root package's method options nest this type.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct RouteOptions {
-    /// Relative tolerance on `z` (see the module documentation); default `1e-10`.
+pub struct CollocationOptions {
+    /// Relative tolerance on `z` (see the crate documentation); default `1e-10`.
     pub tol: f64,
     /// Gauss points per subinterval, `1..=7`; default 7, the fastest at the default tolerance
     /// in `cargo bench --bench routes` (the sixth-order problems favour high k).
     pub k: usize,
     /// Limit on the solver's subintervals; default 20 000.
     pub max_intervals: usize,
+    /// The domain: two regions (default) or the half ring.
+    pub geometry: Geometry,
 }
 
-impl Default for RouteOptions {
+impl Default for CollocationOptions {
     fn default() -> Self {
-        Self {
-            tol: 1e-10,
-            k: 7,
-            max_intervals: 20_000,
-        }
+        Self::DEFAULT
     }
 }
 
-impl RouteOptions {
+impl CollocationOptions {
+    /// The defaults: `tol = 1e-10`, `k = 7`, `max_intervals = 20 000`, two regions.
+    pub const DEFAULT: Self = Self {
+        tol: 1e-10,
+        k: 7,
+        max_intervals: 20_000,
+        geometry: Geometry::TwoRegion,
+    };
+
     /// Default options at tolerance `tol`.
     ///
     /// # Errors
@@ -144,10 +174,15 @@ impl RouteOptions {
     pub fn with_tolerance(tol: f64) -> Result<Self, FormulationError> {
         let o = Self {
             tol,
-            ..Self::default()
+            ..Self::DEFAULT
         };
         o.validate()?;
         Ok(o)
+    }
+
+    /// The same options on another geometry.
+    pub fn on(self, geometry: Geometry) -> Self {
+        Self { geometry, ..self }
     }
 
     /// Checks the fields.
@@ -179,12 +214,12 @@ impl RouteOptions {
         Ok(())
     }
 
-    /// The solver's options for `route` on coefficients `c`: `rtol = tol`, `atol = tol * s` with
-    /// `s = `[`deflection_scale`]`(c)`, controlling the error of the answers only: `z`, and on the
-    /// coupled route also `psi` (like COLNEW's `ltol`); the higher derivatives are then as accurate
-    /// as `z`'s accuracy requires.
-    pub fn solver_options(&self, c: &Coefficients, route: Route) -> SolverOptions {
-        let controlled = if route == Route::Coupled {
+    /// The solver's options for `formulation` on coefficients `c`: `rtol = tol`,
+    /// `atol = tol * s` with `s = `[`deflection_scale`]`(c)`, controlling the error of the
+    /// answers only: `z`, and on the coupled formulation also `psi` (like COLNEW's `ltol`); the
+    /// higher derivatives are then as accurate as `z`'s accuracy requires.
+    pub fn solver_options(&self, c: &Coefficients, formulation: Formulation) -> SolverOptions {
+        let controlled = if formulation == Formulation::Coupled {
             vec![(0, 0), (1, 0)]
         } else {
             vec![(0, 0)]
@@ -201,7 +236,7 @@ impl RouteOptions {
 }
 
 /// A bound on the amplitude of `z - z_p`, `(|P*|/pi) (1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|)`, from
-/// the Fourier series of the complete ring (MATH.md section 6) without cancellation; used only to
+/// the Fourier series of the complete ring (docs/MATH.md section 6) without cancellation; used only to
 /// scale the absolute tolerance. Zero for `P* = 0`.
 pub fn deflection_scale(c: &Coefficients) -> f64 {
     let mut sum = 1.0 / c.a2.abs();
@@ -219,7 +254,7 @@ pub fn deflection_scale(c: &Coefficients) -> f64 {
     }
 }
 
-/// The wavenumber `n <= 256` with the smallest `|D(n)|` (MATH.md section 6) and `D(n) / A2`.
+/// The wavenumber `n <= 256` with the smallest `|D(n)|` (docs/MATH.md section 6) and `D(n) / A2`.
 pub fn nearest_resonance(c: &Coefficients) -> (u32, f64) {
     (0..=256u32)
         .map(|n| (n, c.modal_stiffness(f64::from(n)) / c.a2))
@@ -228,29 +263,33 @@ pub fn nearest_resonance(c: &Coefficients) -> (u32, f64) {
         .unwrap_or((0, 1.0))
 }
 
-/// Solves one route.
+/// Solves one formulation on the geometry and to the tolerance of `options`.
 ///
 /// # Errors
-/// [`FormulationError::Static`] for the Eq. 6 routes at `Omega = 0`;
-/// [`FormulationError::NotSubcritical`] for the Dodge closure at or past the critical speed, and
-/// [`FormulationError::UnsupportedGeometry`] for it on the half ring (it is stated on two regions);
-/// [`FormulationError::Singular`] where the collocation system is singular;
-/// [`FormulationError::Solver`] for any other solver failure.
-pub fn solve_route(
+/// [`FormulationError::InvalidOption`] for options out of range;
+/// [`FormulationError::Static`] for the Eq. 6 formulations at `Omega = 0`;
+/// [`FormulationError::NotSubcritical`] for the Dodge closure at or past the first critical
+/// speed, and [`FormulationError::UnsupportedGeometry`] for it on the half ring (it is stated on
+/// two regions); [`FormulationError::Eigen`] if its eigensolver fails;
+/// [`FormulationError::Singular`] where the collocation system is singular or too
+/// ill-conditioned; [`FormulationError::Resonance`] where the solver fails next to a modal
+/// resonance; [`FormulationError::Solver`] for any other solver failure;
+/// [`FormulationError::NonFinite`] if a derived quantity is not finite.
+pub fn solve(
     c: &Coefficients,
-    route: Route,
-    geometry: Geometry,
-    options: &RouteOptions,
+    formulation: Formulation,
+    options: &CollocationOptions,
 ) -> Result<RingSolution, FormulationError> {
     options.validate()?;
-    let name = route.name();
-    if route != Route::Coupled && c.regime() == Regime::Static {
-        return Err(FormulationError::Static { route: name });
+    let method = formulation.method();
+    let geometry = options.geometry;
+    if formulation != Formulation::Coupled && c.regime() == Regime::Static {
+        return Err(FormulationError::Static { method });
     }
-    let opts = options.solver_options(c, route);
-    let fail = |e: BvpError| map_error(c, name, e);
-    // The Eq. 6 routes work in the stretched angle x = L theta1 (complete_ring::eq6_scale).
-    let l = if route == Route::Coupled {
+    let opts = options.solver_options(c, formulation);
+    let fail = |e: BvpError| map_error(c, method, e);
+    // The Eq. 6 formulations work in the stretched angle x = L theta1 (eq6_scale).
+    let l = if formulation == Formulation::Coupled {
         1.0
     } else {
         eq6_scale(c)
@@ -258,54 +297,54 @@ pub fn solve_route(
     let two = || Domain::new(vec![-PI * l, 0.0, PI * l]);
     let half = || Domain::interval(0.0, PI * l);
     let mut modes = None;
-    let solution = match (route, geometry) {
-        (Route::DodgeClosure, Geometry::TwoRegion) => {
+    let solution = match (formulation, geometry) {
+        (Formulation::DodgeClosure, Geometry::TwoRegion) => {
             let m = Modes::new(c)?;
             let bc = dodge::conditions(c, &m, l);
             modes = Some(m);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
-            solve(&problem, &opts).map_err(fail)?
+            bvp::solve(&problem, &opts).map_err(fail)?
         }
-        (Route::DodgeClosure, _) => {
+        (Formulation::DodgeClosure, _) => {
             return Err(FormulationError::UnsupportedGeometry {
-                route: name,
+                method,
                 reason: "the Dodge closure is stated on the two regions (-pi, 0) and (0, pi); \
                          it has no half-ring form (drop --half-ring)",
             })
         }
-        (Route::CompleteRing, Geometry::TwoRegion) => {
+        (Formulation::CompleteRing, Geometry::TwoRegion) => {
             let bc = complete_ring::two_region_conditions(c, l);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
-            solve(&problem, &opts).map_err(fail)?
+            bvp::solve(&problem, &opts).map_err(fail)?
         }
-        (Route::CompleteRing, _) => {
+        (Formulation::CompleteRing, _) => {
             let bc = complete_ring::half_ring_conditions(c, l);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, half().map_err(fail)?).map_err(fail)?;
-            solve(&problem, &opts).map_err(fail)?
+            bvp::solve(&problem, &opts).map_err(fail)?
         }
-        (Route::Coupled, Geometry::TwoRegion) => {
+        (Formulation::Coupled, Geometry::TwoRegion) => {
             let bc = coupled::two_region_conditions(c);
             let problem =
                 Problem::new(Eq5::with_gauge(c), bc, two().map_err(fail)?).map_err(fail)?;
-            solve(&problem, &opts).map_err(fail)?
+            bvp::solve(&problem, &opts).map_err(fail)?
         }
-        (Route::Coupled, _) => {
+        (Formulation::Coupled, _) => {
             let bc = coupled::half_ring_conditions(c);
             let problem = Problem::new(Eq5::new(c), bc, half().map_err(fail)?).map_err(fail)?;
-            solve(&problem, &opts).map_err(fail)?
+            bvp::solve(&problem, &opts).map_err(fail)?
         }
     };
-    RingSolution::new(*c, route, geometry, l, solution, modes)
+    RingSolution::new(*c, formulation, *options, l, solution, modes)
 }
 
 /// A solver failure within `|D(n)| / A2 < RESONANCE_WINDOW` of a modal resonance is reported as
 /// [`FormulationError::Resonance`].
 pub const RESONANCE_WINDOW: f64 = 1e-4;
 
-fn map_error(c: &Coefficients, route: &'static str, e: BvpError) -> FormulationError {
+fn map_error(c: &Coefficients, method: Method, e: BvpError) -> FormulationError {
     match e {
         BvpError::SingularSystem { kind, intervals } => {
             let condition_estimate = match kind {
@@ -314,7 +353,7 @@ fn map_error(c: &Coefficients, route: &'static str, e: BvpError) -> FormulationE
             };
             let (nearest_mode, relative_modal_stiffness) = nearest_resonance(c);
             FormulationError::Singular {
-                route,
+                method,
                 condition_estimate,
                 intervals,
                 nearest_mode,
@@ -325,15 +364,15 @@ fn map_error(c: &Coefficients, route: &'static str, e: BvpError) -> FormulationE
             let (nearest_mode, relative_modal_stiffness) = nearest_resonance(c);
             if relative_modal_stiffness.abs() < RESONANCE_WINDOW {
                 FormulationError::Resonance {
-                    route,
+                    method,
                     nearest_mode,
                     relative_modal_stiffness,
                     source,
                 }
             } else {
-                FormulationError::Solver { route, source }
+                FormulationError::Solver { method, source }
             }
         }
-        source => FormulationError::Solver { route, source },
+        source => FormulationError::Solver { method, source },
     }
 }

@@ -14,7 +14,7 @@ use crate::error::FormulationError;
 use faer::Mat;
 use num_complex::Complex64;
 use shell::Coefficients;
-use shell::Regime;
+use shell::{Method, Regime};
 
 /// The six roots of `P6(q) = q^6 + H1 q^4 + H2 q^2 - H3` (Eq. 9) in the subcritical regime,
 /// grouped as the Dodge closure needs them, with the rows of the inverse Vandermonde matrix.
@@ -48,15 +48,17 @@ impl Modes {
         match c.regime() {
             Regime::Static => {
                 return Err(FormulationError::Static {
-                    route: "colloc-dodge",
+                    method: Method::CollocDodge,
                 })
             }
             Regime::Subcritical => {}
             regime => {
                 return Err(FormulationError::NotSubcritical {
-                    route: "colloc-dodge",
+                    method: Method::CollocDodge,
                     regime,
                     discriminant: c.discriminant(),
+                    wbar2: c.wbar2,
+                    critical_wbar2: c.critical_wbar2.unwrap_or(1.0),
                 })
             }
         }
@@ -105,9 +107,11 @@ impl Modes {
             && long_wave.im > 0.0;
         if !separated {
             return Err(FormulationError::NotSubcritical {
-                route: "colloc-dodge",
+                method: Method::CollocDodge,
                 regime: Regime::Supercritical,
                 discriminant: c.discriminant(),
+                wbar2: c.wbar2,
+                critical_wbar2: c.critical_wbar2.unwrap_or(1.0),
             });
         }
         // The imaginary pair: make it exactly conjugate and on the axis (q = +-i b1).

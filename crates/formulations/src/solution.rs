@@ -1,23 +1,47 @@
-//! The answer of a route: `z` and `psi` anywhere around the ring, the closure gap, a report.
+//! The answer of a collocation solve: `z` and `psi` anywhere around the ring, the closure gap,
+//! and the solver's diagnostics, behind the model's [`Response`] trait.
 
 use crate::error::FormulationError;
 use crate::modes::Modes;
-use crate::{nearest_resonance, Geometry, Route};
+use crate::{nearest_resonance, CollocationOptions, Formulation, Geometry};
 use bvp::{Diagnostics, Solution};
 use serde::Serialize;
-use shell::units::M_PER_IN;
-use shell::Coefficients;
-use shell::Model;
+use shell::{reduce_angle as reduce, Coefficients, LoadSide, Method, Response};
 use std::f64::consts::PI;
 
-/// A solved route: the collocation solution with the quantities derived from it.
+/// What a collocation solve reports besides the solution: the options in force, the
+/// conditioning context, and the solver's own [`bvp::Diagnostics`], carried whole.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CollocationDiagnostics {
+    /// Two regions or the half ring.
+    pub geometry: Geometry,
+    /// The tolerance asked for ([`CollocationOptions::tol`]).
+    pub tol: f64,
+    /// The wavenumber `n <= 256` with the smallest `|D(n)|` (`docs/MATH.md` section 6).
+    pub nearest_mode: u32,
+    /// `D(n) / A2` there (small near a resonance).
+    pub relative_modal_stiffness: f64,
+    /// The gauge parameter `lambda` of the two-region coupled formulation (zero to solver
+    /// tolerance), `None` for the others.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gauge_parameter: Option<f64>,
+    /// The solver's report (mesh, error estimates, iterations, condition estimate, its time).
+    pub solver: Diagnostics,
+}
+
+/// A solved formulation: the collocation solution with the quantities derived from it.
 ///
 /// Angles are reduced to `[-pi, pi]`; the half ring is extended by symmetry (`z` even, `psi`
-/// odd). At the load `theta1 = 0` values are right limits (`z'''` and `z^V` jump there).
+/// odd). At the load `theta1 = 0` values are right limits unless a [`LoadSide`] is given:
+/// `z'''` jumps by `2 P*` there on every formulation, and on the Eq. 6 formulations `z''''` and
+/// `z^V` jump too (by `0` and `-2 A1 P*` on the complete ring, by what the closure leaves on the
+/// Dodge closure, `docs/MATH.md` sections 4-5). The coupled formulation carries `z` up to
+/// `z''''` only ([`RingSolution::max_order`]).
 #[derive(Debug, Clone)]
 pub struct RingSolution {
     coefficients: Coefficients,
-    route: Route,
+    formulation: Formulation,
+    options: CollocationOptions,
     geometry: Geometry,
     /// The stretch `L` of the angle: the solver's variable is `x = L theta1`.
     scale: f64,
@@ -31,17 +55,15 @@ pub struct RingSolution {
 impl RingSolution {
     pub(crate) fn new(
         coefficients: Coefficients,
-        route: Route,
-        geometry: Geometry,
+        formulation: Formulation,
+        options: CollocationOptions,
         scale: f64,
         solution: Solution,
         modes: Option<Modes>,
     ) -> Result<Self, FormulationError> {
-        let name = route.name();
-        let e = |source| FormulationError::Solver {
-            route: name,
-            source,
-        };
+        let method = formulation.method();
+        let geometry = options.geometry;
+        let e = |source| FormulationError::Solver { method, source };
         // d/dtheta = L d/dx, dtheta = dx / L.
         let (l, l3) = (scale, scale.powi(3));
         let (integral_of_z, z3_at_pi) = match geometry {
@@ -63,7 +85,8 @@ impl RingSolution {
         let closure_gap = coefficients.closure_gap(integral_of_z, z3_at_pi);
         let out = Self {
             coefficients,
-            route,
+            formulation,
+            options,
             geometry,
             scale,
             solution,
@@ -80,7 +103,7 @@ impl RingSolution {
         ] {
             if !value.is_finite() {
                 return Err(FormulationError::NonFinite {
-                    route: name,
+                    method,
                     quantity,
                     value,
                 });
@@ -89,9 +112,14 @@ impl RingSolution {
         Ok(out)
     }
 
-    /// The route solved.
-    pub fn route(&self) -> Route {
-        self.route
+    /// The formulation solved.
+    pub fn formulation(&self) -> Formulation {
+        self.formulation
+    }
+
+    /// The options it was solved with.
+    pub fn options(&self) -> &CollocationOptions {
+        &self.options
     }
 
     /// The domain it was solved on.
@@ -104,48 +132,61 @@ impl RingSolution {
         &self.coefficients
     }
 
-    /// The collocation solution itself (components `z`, and `psi` for [`Route::Coupled`]), in
+    /// The collocation solution itself (components `z`, and `psi` for [`Formulation::Coupled`]), in
     /// the solver's variable `x = L theta1` ([`scale`](Self::scale)).
     pub fn solution(&self) -> &Solution {
         &self.solution
     }
 
-    /// The stretch `L` of the solver's variable `x = L theta1` (1 for [`Route::Coupled`],
-    /// [`crate::eq6_scale`] for the Eq. 6 routes).
+    /// The stretch `L` of the solver's variable `x = L theta1` (1 for [`Formulation::Coupled`],
+    /// [`crate::eq6_scale`] for the Eq. 6 formulations).
     pub fn scale(&self) -> f64 {
         self.scale
     }
 
-    /// The solver's diagnostics (mesh, error estimate, iterations, condition estimate, time).
-    pub fn diagnostics(&self) -> &Diagnostics {
+    /// The solve's diagnostics: options, conditioning context and the solver's report.
+    pub fn diagnostics(&self) -> CollocationDiagnostics {
+        let (nearest_mode, relative_modal_stiffness) = nearest_resonance(&self.coefficients);
+        CollocationDiagnostics {
+            geometry: self.geometry,
+            tol: self.options.tol,
+            nearest_mode,
+            relative_modal_stiffness,
+            gauge_parameter: self.solution.parameters().first().copied(),
+            solver: self.solution.diagnostics().clone(),
+        }
+    }
+
+    /// The solver's own diagnostics.
+    pub fn solver_diagnostics(&self) -> &Diagnostics {
         self.solution.diagnostics()
     }
 
-    /// For [`Route::DodgeClosure`], the eigensolver's roots and modal rows.
+    /// The angles `theta1` of the solution's mesh points (both regions, or the half ring),
+    /// where collocation is superconvergent: an accuracy check should avoid them.
+    pub fn mesh_angles(&self) -> Vec<f64> {
+        let mesh = self.solution.mesh();
+        (0..mesh.region_count())
+            .flat_map(|r| mesh.points(r).iter().map(|x| x / self.scale))
+            .collect()
+    }
+
+    /// For [`Formulation::DodgeClosure`], the eigensolver's roots and modal rows.
     pub fn modes(&self) -> Option<&Modes> {
         self.modes.as_ref()
     }
 
-    /// `z(theta1)`.
-    pub fn z(&self, theta: f64) -> f64 {
-        self.z_derivative(theta, 0)
+    /// The highest derivative of `z` the solution carries: 6 for Eq. 6, 4 for Eq. 5.
+    pub fn max_order(&self) -> usize {
+        if self.formulation == Formulation::Coupled {
+            4
+        } else {
+            6
+        }
     }
 
-    /// `z^(j)(theta1)`, `j <= 6` for Eq. 6 and `j <= 4` for Eq. 5 (clamped); right limit at the
-    /// load.
-    pub fn z_derivative(&self, theta: f64, j: usize) -> f64 {
-        let max = if self.route == Route::Coupled { 4 } else { 6 };
-        self.eval(theta, 0, j.min(max), true)
-    }
-
-    /// `z^(j)` one-sided at the load: `right` is `0+`, otherwise `0-`.
-    pub fn z_derivative_on(&self, theta: f64, j: usize, right: bool) -> f64 {
-        let max = if self.route == Route::Coupled { 4 } else { 6 };
-        self.eval(theta, 0, j.min(max), right)
-    }
-
-    /// The tangential displacement `psi(theta1)`. For [`Route::Coupled`] the solution's second
-    /// component; for the Eq. 6 routes recovered from the first of Eqs. 5,
+    /// The tangential displacement `psi(theta1)`. For [`Formulation::Coupled`] the solution's second
+    /// component; for the Eq. 6 formulations recovered from the first of Eqs. 5,
     /// `A3 psi' = A4 - z'''' - A1 z'' - A2 z`, integrated from `psi(0) = 0`:
     ///
     /// ```text
@@ -158,7 +199,7 @@ impl RingSolution {
     }
 
     fn psi_one_sided(&self, t: f64, _right: bool) -> f64 {
-        if self.route == Route::Coupled {
+        if self.formulation == Formulation::Coupled {
             return self.eval(t, 1, 0, true);
         }
         let t = t.clamp(-PI, PI);
@@ -210,7 +251,7 @@ impl RingSolution {
         self.z3_at_pi
     }
 
-    /// The tangential closure gap (MATH.md section 7), the integral of `psi'` around the ring by
+    /// The tangential closure gap (docs/MATH.md section 7), the integral of `psi'` around the ring by
     /// [`Coefficients::closure_gap`] with [`integral_of_z`](Self::integral_of_z) and
     /// [`z3_at_pi`](Self::z3_at_pi): zero for the single-valued ring, `8.87e-3 in / a0` for
     /// Eq. 15 at 400 rpm under 1 lb on the paper's model.
@@ -218,40 +259,11 @@ impl RingSolution {
         self.closure_gap
     }
 
-    /// `psi(pi-) - psi(-pi+)` directly: from the second component for [`Route::Coupled`], from
-    /// the integrated first of Eqs. 5 for the Eq. 6 routes.
-    /// Computed on request: for the Eq. 6 routes it integrates `z` over the whole ring.
+    /// `psi(pi-) - psi(-pi+)` directly: from the second component for [`Formulation::Coupled`], from
+    /// the integrated first of Eqs. 5 for the Eq. 6 formulations.
+    /// Computed on request: for the Eq. 6 formulations it integrates `z` over the whole ring.
     pub fn psi_jump(&self) -> f64 {
         self.psi_one_sided(PI, false) - self.psi_one_sided(-PI, false)
-    }
-
-    /// The load-point deflection measured from the running, unloaded state, `z(0) - z_p`.
-    pub fn load_point_deflection(&self) -> f64 {
-        self.z(0.0) - self.coefficients.z_particular()
-    }
-
-    /// A serialisable report on the angles `thetas`.
-    pub fn report(&self, thetas: &[f64], model: Option<&Model>) -> RouteReport {
-        let (nearest_mode, relative_modal_stiffness) = nearest_resonance(&self.coefficients);
-        RouteReport {
-            method: self.route.name(),
-            geometry: self.geometry,
-            theta: thetas.to_vec(),
-            z: thetas.iter().map(|&t| self.z(t)).collect(),
-            psi: thetas.iter().map(|&t| self.psi(t)).collect(),
-            z_particular: self.coefficients.z_particular(),
-            z_load: self.z(0.0),
-            load_point_deflection: self.load_point_deflection(),
-            integral_of_z: self.integral_of_z,
-            closure_gap: self.closure_gap,
-            psi_jump: self.psi_jump(),
-            gauge_parameter: self.solution.parameters().first().copied(),
-            roots: self.modes.as_ref().map(|m| m.roots.clone()),
-            nearest_mode,
-            relative_modal_stiffness,
-            physical: model.map(|m| Physical::new(m, self)),
-            diagnostics: self.diagnostics().clone(),
-        }
     }
 
     /// `u_component^(derivative)` at `theta`, through the symmetry on the half ring.
@@ -284,90 +296,28 @@ impl RingSolution {
     }
 }
 
-/// Reduces an angle to `[-pi, pi]` (values already there unchanged).
-fn reduce(theta: f64) -> f64 {
-    if (-PI..=PI).contains(&theta) {
-        theta
-    } else {
-        (theta - 2.0 * PI * (theta / (2.0 * PI)).round()).clamp(-PI, PI)
+impl Response for RingSolution {
+    fn method(&self) -> Method {
+        self.formulation.method()
     }
-}
-
-/// The load-point response in physical units, for a [`Model`].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Physical {
-    /// The load `P` (N).
-    pub load_n: f64,
-    /// `w(0) - w_p = a0 (z(0) - z_p)` (m): the deflection from the running, unloaded state, as
-    /// the paper's dial gauge measured it (MATH.md section 8).
-    pub deflection_m: f64,
-    /// The same in inches.
-    pub deflection_in: f64,
-    /// The dynamic stiffness `P / (w(0) - w_p)` (N/m).
-    pub stiffness_n_per_m: f64,
-    /// The same in lb/in.
-    pub stiffness_lb_per_in: f64,
-    /// `a0` times the closure gap (m).
-    pub closure_gap_m: f64,
-    /// The same in inches.
-    pub closure_gap_in: f64,
-}
-
-impl Physical {
-    /// From the model (its radius and load) and a solution.
-    pub fn new(model: &Model, s: &RingSolution) -> Self {
-        let a0 = model.ring.radius_m();
-        let p = model.load.newtons();
-        let deflection_m = a0 * s.load_point_deflection();
-        let stiffness_n_per_m = p / deflection_m;
-        let per = shell::units::N_M_PER_LB_IN;
-        Self {
-            load_n: p,
-            deflection_m,
-            deflection_in: deflection_m / M_PER_IN,
-            stiffness_n_per_m,
-            stiffness_lb_per_in: stiffness_n_per_m / per,
-            closure_gap_m: a0 * s.closure_gap(),
-            closure_gap_in: a0 * s.closure_gap() / M_PER_IN,
-        }
+    fn coefficients(&self) -> &Coefficients {
+        &self.coefficients
     }
-}
-
-/// A route's answer, serialisable (the command line's JSON).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct RouteReport {
-    /// `colloc-dodge`, `colloc-ring` or `colloc-coupled`.
-    pub method: &'static str,
-    /// Two regions or the half ring.
-    pub geometry: Geometry,
-    /// Angles from the load (rad).
-    pub theta: Vec<f64>,
-    /// `z(theta)`.
-    pub z: Vec<f64>,
-    /// `psi(theta)` (recovered from Eq. 5's first equation for the Eq. 6 routes).
-    pub psi: Vec<f64>,
-    /// `z_p = A4/A2`.
-    pub z_particular: f64,
-    /// `z(0)`.
-    pub z_load: f64,
-    /// `z(0) - z_p`.
-    pub load_point_deflection: f64,
-    /// The integral of `z` around the ring.
-    pub integral_of_z: f64,
-    /// The tangential closure gap (integral of `psi'`), by [`Coefficients::closure_gap`].
-    pub closure_gap: f64,
-    /// `psi(pi) - psi(-pi)` directly.
-    pub psi_jump: f64,
-    /// The gauge parameter `lambda` of the two-region coupled route (zero to solver tolerance).
-    pub gauge_parameter: Option<f64>,
-    /// The eigensolver's six roots `[re, im]` (Dodge closure only).
-    pub roots: Option<Vec<[f64; 2]>>,
-    /// The wavenumber with the smallest `|D(n)|`.
-    pub nearest_mode: u32,
-    /// `D(n) / A2` there.
-    pub relative_modal_stiffness: f64,
-    /// Physical units, when a model was given.
-    pub physical: Option<Physical>,
-    /// The solver's diagnostics.
-    pub diagnostics: Diagnostics,
+    fn z(&self, theta: f64) -> f64 {
+        self.eval(theta, 0, 0, true)
+    }
+    /// For the coupled formulation the solution's second component; for the Eq. 6
+    /// formulations recovered from the first of Eqs. 5 ([`RingSolution::psi`]).
+    fn psi(&self, theta: f64) -> f64 {
+        self.psi_one_sided(reduce(theta), true)
+    }
+    fn integral_of_z(&self) -> f64 {
+        self.integral_of_z
+    }
+    fn closure_gap(&self) -> f64 {
+        self.closure_gap
+    }
+    fn z_derivative_on(&self, theta: f64, order: usize, side: LoadSide) -> Option<f64> {
+        (order <= self.max_order()).then(|| self.eval(theta, 0, order, side == LoadSide::Right))
+    }
 }

@@ -1,7 +1,7 @@
 //! The coefficients of the steady-state equations (Eqs. 5a and 6) and quantities built on them.
 
+use crate::cubic::{cubic_discriminant, raw};
 use crate::groups::Groups;
-use crate::regime::{cubic_discriminant, Regime};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -47,34 +47,29 @@ pub struct Coefficients {
     pub mu2: f64,
     /// `wbar^2`, kept to classify the regime exactly at rest.
     pub wbar2: f64,
+    /// The ring's first critical `wbar^2` ([`Groups::critical_wbar2`]), `None` if it has none:
+    /// what [`crate::Regime::of`] compares `wbar^2` with.
+    pub critical_wbar2: Option<f64>,
 }
 
 impl Coefficients {
     /// The coefficients for validated groups (no failure mode: [`Groups`] rules out `A5 = 0`).
     pub fn new(g: &Groups) -> Self {
-        let (al2, w2, k) = (g.alpha2(), g.wbar2(), g.kbar());
-        let a1 = 2.0 + w2 / al2;
-        let a2 = 1.0 + (1.0 + k - w2) / al2;
-        let a3 = (1.0 - 2.0 * w2) / al2;
-        let a4 = w2 / al2;
-        let a5 = (w2 - 1.0) / al2;
-        let h1 = a1 - a4 / a5;
-        let h2 = a2 - a4 * a1 / a5 + a3 * a3 / a5;
-        let h3 = a4 * a2 / a5;
-        let h4 = a4 * a4 / a5;
+        let r = raw(g.alpha2(), g.kbar(), g.wbar2());
         Self {
-            a1,
-            a2,
-            a3,
-            a4,
-            a5,
-            h1,
-            h2,
-            h3,
-            h4,
+            a1: r.a1,
+            a2: r.a2,
+            a3: r.a3,
+            a4: r.a4,
+            a5: r.a5,
+            h1: r.h1,
+            h2: r.h2,
+            h3: r.h3,
+            h4: r.h4,
             pstar: g.pstar(),
             mu2: g.mu2(),
-            wbar2: w2,
+            wbar2: g.wbar2(),
+            critical_wbar2: g.critical_wbar2().ok(),
         }
     }
 
@@ -97,11 +92,6 @@ impl Coefficients {
     /// `H1^2 H2^2 - 4 H2^3 + 4 H1^3 H3 - 18 H1 H2 H3 - 27 H3^2`.
     pub fn discriminant(&self) -> f64 {
         cubic_discriminant(self.h1, self.h2, self.h3)
-    }
-
-    /// Which kind of roots the cubic has (see [`Regime`]).
-    pub fn regime(&self) -> Regime {
-        Regime::classify(self.wbar2, self.discriminant())
     }
 
     /// The modal stiffness of the complete ring for wavenumber `n` (MATH.md section 6):

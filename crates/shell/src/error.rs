@@ -103,6 +103,18 @@ pub enum ModelError {
         /// The value of `wbar^2`.
         wbar2: f64,
     },
+    /// The discriminant of the cubic stays negative for every `0 < wbar^2 < 1`: the ring has
+    /// no critical speed below its membrane wave speed.
+    #[error(
+        "the ring alpha^2 = {alpha2}, kbar = {kbar} has no critical speed below the membrane \
+         wave speed (the discriminant of Eq. 10 stays < 0 for 0 < wbar^2 < 1)"
+    )]
+    NoCriticalSpeed {
+        /// `alpha^2` of the ring.
+        alpha2: f64,
+        /// `kbar` of the ring.
+        kbar: f64,
+    },
 }
 
 impl ModelError {
@@ -112,7 +124,9 @@ impl ModelError {
             ModelError::NonFinite { parameter, .. }
             | ModelError::NotPositive { parameter, .. }
             | ModelError::Negative { parameter, .. } => *parameter,
-            ModelError::MembraneSpeed { .. } => Parameter::Wbar2,
+            ModelError::MembraneSpeed { .. } | ModelError::NoCriticalSpeed { .. } => {
+                Parameter::Wbar2
+            }
         }
     }
 }

@@ -1,5 +1,6 @@
 //! The dimensionless groups that fix the problem.
 
+use crate::critical::first_critical_wbar2;
 use crate::error::{finite, non_negative, positive, ModelError, Parameter};
 use serde::Serialize;
 
@@ -18,6 +19,9 @@ pub struct Groups {
     wbar2: f64,
     kbar: f64,
     pstar: f64,
+    /// The ring's first critical `wbar^2`, found once on construction (it depends on `alpha^2`
+    /// and `kbar` only, so [`Groups::with_pstar`] and [`Groups::with_wbar2`] keep it).
+    critical_wbar2: Option<f64>,
 }
 
 impl Groups {
@@ -27,6 +31,20 @@ impl Groups {
     /// [`ModelError::NonFinite`], [`ModelError::NotPositive`] (`alpha^2`, `kbar`),
     /// [`ModelError::Negative`] (`wbar^2`) or [`ModelError::MembraneSpeed`] (`wbar^2 >= 1`).
     pub fn new(alpha2: f64, wbar2: f64, kbar: f64, pstar: f64) -> Result<Self, ModelError> {
+        let g = Self::validated(alpha2, wbar2, kbar, pstar, None)?;
+        Ok(Self {
+            critical_wbar2: first_critical_wbar2(g.alpha2, g.kbar),
+            ..g
+        })
+    }
+
+    fn validated(
+        alpha2: f64,
+        wbar2: f64,
+        kbar: f64,
+        pstar: f64,
+        critical_wbar2: Option<f64>,
+    ) -> Result<Self, ModelError> {
         let alpha2 = positive(Parameter::Alpha2, alpha2, "")?;
         let wbar2 = non_negative(Parameter::Wbar2, wbar2, "")?;
         if wbar2 >= 1.0 {
@@ -39,6 +57,7 @@ impl Groups {
             wbar2,
             kbar,
             pstar,
+            critical_wbar2,
         })
     }
 
@@ -64,7 +83,13 @@ impl Groups {
     /// # Errors
     /// [`ModelError::NonFinite`] if `pstar` is not finite.
     pub fn with_pstar(&self, pstar: f64) -> Result<Self, ModelError> {
-        Self::new(self.alpha2, self.wbar2, self.kbar, pstar)
+        Self::validated(
+            self.alpha2,
+            self.wbar2,
+            self.kbar,
+            pstar,
+            self.critical_wbar2,
+        )
     }
 
     /// The same ring and load at another speed.
@@ -72,11 +97,30 @@ impl Groups {
     /// # Errors
     /// As [`Groups::new`] for `wbar2`.
     pub fn with_wbar2(&self, wbar2: f64) -> Result<Self, ModelError> {
-        Self::new(self.alpha2, wbar2, self.kbar, self.pstar)
+        Self::validated(
+            self.alpha2,
+            wbar2,
+            self.kbar,
+            self.pstar,
+            self.critical_wbar2,
+        )
     }
 
     /// `mu^2 = wbar^2 / (1 - wbar^2)` (MATH.md section 3).
     pub fn mu2(&self) -> f64 {
         self.wbar2 / (1.0 - self.wbar2)
+    }
+
+    /// The ring's first critical `wbar^2`: the smallest `wbar^2` in `(0, 1)` at which the
+    /// discriminant of the cubic (Eq. 10) vanishes (`docs/MATH.md` section 3.2). The regime
+    /// ([`crate::Regime`]) is set by `wbar^2` against it.
+    ///
+    /// # Errors
+    /// [`ModelError::NoCriticalSpeed`] if the discriminant stays negative up to `wbar^2 = 1`.
+    pub fn critical_wbar2(&self) -> Result<f64, ModelError> {
+        self.critical_wbar2.ok_or(ModelError::NoCriticalSpeed {
+            alpha2: self.alpha2,
+            kbar: self.kbar,
+        })
     }
 }

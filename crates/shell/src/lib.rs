@@ -1,4 +1,7 @@
-//! # shell: Dodge's (1965) rotating ring on an elastic foundation
+//! # shell: the model, named after the paper's rotating cylindrical shell (not a command shell)
+//!
+//! Dodge's (1965) rotating ring on an elastic foundation: parameters, groups, coefficients,
+//! regimes, and the [`Response`] interface that every solution of the ring implements.
 //!
 //! The model of R. N. Dodge, "The Dynamic Stiffness of a Pneumatic Tire Model", SAE 650491
 //! (1965): a thin band of radius `a0`, thickness `h`, width `b`, extension modulus `E` and density
@@ -47,15 +50,27 @@
 //! # Ok::<(), shell::ModelError>(())
 //! ```
 
+#![warn(missing_docs)]
+
 mod coefficients;
+mod critical;
+mod cubic;
 mod error;
 mod groups;
+mod measure;
+mod method;
+pub mod reference;
 mod regime;
+mod response;
 mod ring;
 pub mod units;
 
 pub use coefficients::Coefficients;
+pub use cubic::cubic_discriminant;
 pub use error::{ModelError, Parameter};
 pub use groups::Groups;
-pub use regime::{critical_wbar2, cubic_discriminant, Regime};
+pub use measure::{agreement, agreement_psi, agreement_z, median};
+pub use method::{Method, UnknownMethod};
+pub use regime::{critical_wbar2, Regime};
+pub use response::{reduce_angle, Jet, LoadSide, Response};
 pub use ring::{InchPound, Load, Model, Ring, Speed};

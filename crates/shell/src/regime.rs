@@ -1,31 +1,40 @@
-//! Classification of the characteristic cubic (Eq. 10), by the sign of its discriminant.
+//! The regime of the characteristic cubic (Eq. 10), set by the speed against the ring's first
+//! critical speed (`docs/MATH.md` section 3.2).
+//!
+//! This module depends on [`crate::coefficients`] and never the other way round: the
+//! coefficients carry the ring's first critical `wbar^2`, and this module compares.
 
 use crate::coefficients::Coefficients;
+use crate::error::ModelError;
 use crate::groups::Groups;
 use serde::Serialize;
 use std::fmt;
 
-/// The kind of roots of `Q^3 + H1 Q^2 + H2 Q - H3 = 0` (Eq. 10).
+/// The kind of roots of `Q^3 + H1 Q^2 + H2 Q - H3 = 0` (Eq. 10), by the speed against the first
+/// critical speed `wbar_c^2` ([`critical_wbar2`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 #[non_exhaustive]
 pub enum Regime {
     /// `Omega = 0`: `H3 = H4 = 0`, one root is `Q = 0`; Eq. 6 no longer fixes the uniform mode.
     Static,
-    /// Discriminant `< 0`: one negative real root `Q1 = -b1^2` and a complex pair
+    /// `0 < wbar^2 < wbar_c^2`: one negative real root `Q1 = -b1^2` and a complex pair
     /// `Q2 = (a2 + i b2)^2`, `Q3 = conj(Q2)`. The regime of Eq. 15.
     Subcritical,
-    /// Discriminant `>= 0`: at or past the critical speed, all three roots real (a double root at
-    /// the critical speed itself). Eq. 15 no longer applies.
+    /// `wbar^2 >= wbar_c^2`: at or past the first critical speed. Just past it all three roots
+    /// are real; on thick rings the discriminant turns negative again far past it, but the ring
+    /// is still past its first critical speed and Eq. 15 does not apply.
     Supercritical,
 }
 
 impl Regime {
-    /// Classifies from `wbar^2` and the discriminant of the cubic.
-    pub fn classify(wbar2: f64, discriminant: f64) -> Self {
-        if wbar2 == 0.0 {
+    /// Classifies the coefficients `c`: [`Regime::Static`] at `wbar^2 = 0`,
+    /// [`Regime::Subcritical`] below the ring's first critical speed (or at any speed if it has
+    /// none), [`Regime::Supercritical`] at or past it.
+    pub fn of(c: &Coefficients) -> Self {
+        if c.wbar2 == 0.0 {
             Regime::Static
-        } else if discriminant < 0.0 {
+        } else if c.critical_wbar2.is_none_or(|wc| c.wbar2 < wc) {
             Regime::Subcritical
         } else {
             Regime::Supercritical
@@ -48,48 +57,27 @@ impl fmt::Display for Regime {
     }
 }
 
-/// The discriminant of `Q^3 + H1 Q^2 + H2 Q - H3`:
-/// `H1^2 H2^2 - 4 H2^3 + 4 H1^3 H3 - 18 H1 H2 H3 - 27 H3^2`.
-pub fn cubic_discriminant(h1: f64, h2: f64, h3: f64) -> f64 {
-    h1 * h1 * h2 * h2 - 4.0 * h2 * h2 * h2 + 4.0 * h1 * h1 * h1 * h3
-        - 18.0 * h1 * h2 * h3
-        - 27.0 * h3 * h3
+impl Coefficients {
+    /// The regime of these coefficients ([`Regime::of`]).
+    pub fn regime(&self) -> Regime {
+        Regime::of(self)
+    }
 }
 
-/// The critical `wbar^2` for the ring of `groups` (its `alpha^2` and `kbar`): the smallest
-/// `wbar^2 > 0` at which the discriminant of the cubic stops being negative, located by bisection
-/// on its sign to a relative width of `1e-15`. `None` if the ring is not subcritical just above
-/// rest, or stays subcritical up to `wbar^2 = 1`.
-pub fn critical_wbar2(groups: &Groups) -> Option<f64> {
-    let sub = |w2: f64| -> bool {
-        groups
-            .with_wbar2(w2)
-            .map(|g| Coefficients::new(&g).regime() == Regime::Subcritical)
-            .unwrap_or(false)
-    };
-    // Scan a geometric grid from tiny speeds upward for the first point that is not subcritical.
-    let mut lo = 1e-14;
-    if !sub(lo) {
-        return None;
-    }
-    let mut hi = lo;
-    loop {
-        hi = (hi * 1.25).min(1.0 - f64::EPSILON);
-        if !sub(hi) {
-            break;
-        }
-        if hi >= 1.0 - f64::EPSILON {
-            return None;
-        }
-        lo = hi;
-    }
-    while hi - lo > 1e-15 * hi {
-        let mid = 0.5 * (lo + hi);
-        if sub(mid) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    Some(0.5 * (lo + hi))
+/// The first critical `wbar^2` of the ring of `groups` (its `alpha^2` and `kbar`; speed and load
+/// do not matter): the smallest `wbar^2` in `(0, 1)` at which the discriminant of the cubic
+/// (Eq. 10) vanishes (`docs/MATH.md` section 3.2), as [`Groups::critical_wbar2`].
+///
+/// # Errors
+/// [`ModelError::NoCriticalSpeed`] if the discriminant stays negative up to `wbar^2 = 1`.
+///
+/// ```
+/// use shell::{critical_wbar2, Groups};
+/// let g = Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0)?;
+/// let wc = critical_wbar2(&g)?;
+/// assert!((wc / g.alpha2() - 74.9).abs() < 0.05); // docs/MATH.md section 3.2
+/// # Ok::<(), shell::ModelError>(())
+/// ```
+pub fn critical_wbar2(groups: &Groups) -> Result<f64, ModelError> {
+    groups.critical_wbar2()
 }

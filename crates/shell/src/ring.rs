@@ -167,6 +167,16 @@ impl Ring {
         }
     }
 
+    /// The ring's first critical speed ([`Groups::critical_wbar2`] converted to a speed):
+    /// about 3031 rpm for [`Ring::dodge1965`] (`docs/MATH.md` section 3.2).
+    ///
+    /// # Errors
+    /// [`ModelError::NoCriticalSpeed`] if the ring has none below its membrane wave speed.
+    pub fn critical_speed(&self) -> Result<Speed, ModelError> {
+        let g = Model::new(*self, Speed::ZERO, Load { newtons: 0.0 }).groups()?;
+        Ok(self.speed_for_wbar2(g.critical_wbar2()?))
+    }
+
     /// `P* / P`, the dimensionless load per newton: `6 a0^2 / (b E h^3)`.
     pub fn pstar_per_newton(&self) -> f64 {
         6.0 * self.radius_m * self.radius_m
@@ -263,6 +273,23 @@ impl Model {
     /// Bundles a ring, a speed and a load.
     pub fn new(ring: Ring, speed: Speed, load: Load) -> Self {
         Self { ring, speed, load }
+    }
+
+    /// The first critical speed of the ring ([`Ring::critical_speed`]); use
+    /// [`Speed::rad_per_s`] or [`Speed::rpm`] on it.
+    ///
+    /// ```
+    /// use shell::{Load, Model, Ring, Speed};
+    /// let m = Model::new(Ring::dodge1965(), Speed::from_rpm(400.0)?, Load::from_lb(-1.0)?);
+    /// let rpm = m.critical_speed()?.rpm();
+    /// assert!((rpm - 3031.5).abs() < 0.5, "{rpm}");
+    /// # Ok::<(), shell::ModelError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`ModelError::NoCriticalSpeed`] if the ring has none below its membrane wave speed.
+    pub fn critical_speed(&self) -> Result<Speed, ModelError> {
+        self.ring.critical_speed()
     }
 
     /// The dimensionless groups (Dodge Eqs. 1, 5 and 13):

@@ -1,0 +1,354 @@
+//! The methods behind `ringstiff solve --method`: one enum ([`Method`], from the model crate),
+//! one options type ([`MethodOptions`], nesting the collocation options), one entry point
+//! ([`solve_method`], giving a [`Solved`] that is a [`Response`]) and one result
+//! ([`MethodResult`], what the command line prints).
+//!
+//! The data path is straight: the command line builds a [`MethodOptions`] (its collocation part
+//! is `formulations::CollocationOptions` itself, with its defaults defined there once), the
+//! model gives the [`Coefficients`], [`solve_method`] runs the closed form or the formulation,
+//! and [`evaluate`] reads everything the report needs off the [`Response`] trait.
+
+use analytic::{AnalyticError, CubicRoots, Eq15, RingClosed, RingSeries};
+use formulations::{CollocationDiagnostics, CollocationOptions, Formulation, RingSolution};
+use serde::Serialize;
+use shell::{Coefficients, Groups, Regime, Response};
+use std::f64::consts::PI;
+use std::time::Instant;
+
+pub use shell::Method;
+
+/// Settings of every method: the series' truncation tolerance and the collocation options
+/// (nested whole, so the collocation defaults live in one place).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MethodOptions {
+    /// Truncation tolerance of `ring-series`, relative to the load-point deflection scale
+    /// ([`RingSeries::deflection_scale`]). Default `1e-15`.
+    pub series_rel_tol: f64,
+    /// The collocation methods' options (tolerance, `k`, mesh limit, geometry).
+    pub collocation: CollocationOptions,
+}
+
+impl MethodOptions {
+    /// The defaults: `series_rel_tol = 1e-15` and [`CollocationOptions::DEFAULT`].
+    pub const DEFAULT: Self = Self {
+        series_rel_tol: 1e-15,
+        collocation: CollocationOptions::DEFAULT,
+    };
+}
+
+impl Default for MethodOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// A solved method: the closed form, the series or the collocation solution, each a
+/// [`Response`].
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub enum Solved {
+    /// Eq. 15.
+    Eq15(Eq15),
+    /// The complete ring in closed form.
+    RingClosed(RingClosed),
+    /// The complete ring as a series.
+    RingSeries(RingSeries),
+    /// A collocation solution.
+    Collocation(RingSolution),
+}
+
+impl Solved {
+    /// The answer behind the common interface.
+    pub fn response(&self) -> &dyn Response {
+        match self {
+            Solved::Eq15(r) => r,
+            Solved::RingClosed(r) => r,
+            Solved::RingSeries(r) => r,
+            Solved::Collocation(r) => r,
+        }
+    }
+
+    /// The roots the method itself used, in the cubic's notation: the cubic formula's for the
+    /// closed forms, the companion eigensolver's for the Dodge closure; `None` for the methods
+    /// that use no roots (the series, the complete-ring collocation).
+    pub fn roots(&self) -> Option<RootsReport> {
+        match self {
+            Solved::Eq15(r) => Some(r.roots().into()),
+            Solved::RingClosed(r) => Some(r.roots().into()),
+            Solved::RingSeries(_) => None,
+            Solved::Collocation(s) => s
+                .modes()
+                .map(|m| RootsReport::from_modes(m.b1(), m.a2(), m.b2())),
+        }
+    }
+}
+
+/// Solves `method` for the coefficients `c`.
+///
+/// # Errors
+/// [`MethodError::Analytic`] when a closed form or the series refuses the input (regime,
+/// resonance, tolerance); [`MethodError::Formulation`] when a collocation method does (regime,
+/// singular system, solver failure, bad option).
+pub fn solve_method(
+    method: Method,
+    c: &Coefficients,
+    options: &MethodOptions,
+) -> Result<Solved, MethodError> {
+    Ok(match method {
+        Method::Eq15 => Solved::Eq15(Eq15::new(c)?),
+        Method::RingClosed => Solved::RingClosed(RingClosed::new(c)?),
+        Method::RingSeries => Solved::RingSeries(RingSeries::with_relative_tolerance(
+            c,
+            options.series_rel_tol,
+        )?),
+        collocation => {
+            let f = Formulation::of(collocation).ok_or(MethodError::NotCollocation { method })?;
+            Solved::Collocation(formulations::solve(c, f, &options.collocation)?)
+        }
+    })
+}
+
+/// The roots of the cubic (Eq. 10), when the method used them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RootsReport {
+    /// `Q1 = -b1^2`.
+    pub q1: f64,
+    /// `Re Q2`.
+    pub q2_re: f64,
+    /// `Im Q2 > 0`.
+    pub q2_im: f64,
+    /// `b1`.
+    pub b1: f64,
+    /// `a2`.
+    pub a2: f64,
+    /// `b2`.
+    pub b2: f64,
+}
+
+impl RootsReport {
+    /// From `b1` and `a2 + i b2`: `Q1 = -b1^2`, `Q2 = (a2 + i b2)^2`.
+    pub fn from_modes(b1: f64, a2: f64, b2: f64) -> Self {
+        Self {
+            q1: -b1 * b1,
+            q2_re: a2 * a2 - b2 * b2,
+            q2_im: 2.0 * a2 * b2,
+            b1,
+            a2,
+            b2,
+        }
+    }
+}
+
+impl From<&CubicRoots> for RootsReport {
+    fn from(r: &CubicRoots) -> Self {
+        Self {
+            q1: r.q1,
+            q2_re: r.q2.re,
+            q2_im: r.q2.im,
+            b1: r.b1,
+            a2: r.a2,
+            b2: r.b2,
+        }
+    }
+}
+
+/// The series' report: how many terms, and its rigorous truncation bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SeriesDiagnostics {
+    /// Terms kept.
+    pub series_terms: u64,
+    /// Truncation bound on `z`.
+    pub truncation_bound_z: f64,
+    /// Truncation bound on `psi`.
+    pub truncation_bound_psi: f64,
+}
+
+/// How a solve went: its time, and the series' or the collocation's own report, carried whole.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunDiagnostics {
+    /// Wall time of the method (construction or solve, and evaluation at the angles),
+    /// seconds; the command line reports the median over its repeats.
+    pub solve_seconds: f64,
+    /// How many solves the time is the median of.
+    pub repeats: u32,
+    /// `ring-series` only.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub series: Option<SeriesDiagnostics>,
+    /// The collocation methods only.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub collocation: Option<CollocationDiagnostics>,
+}
+
+/// The answer of a method at the requested angles.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MethodResult {
+    /// The method.
+    pub method: Method,
+    /// The regime of the cubic (by the speed against the first critical speed).
+    pub regime: Regime,
+    /// The angles, radians from the load, as given.
+    pub theta: Vec<f64>,
+    /// Dimensionless radial displacement `z = w/a0` at each angle.
+    pub z: Vec<f64>,
+    /// Dimensionless tangential displacement `psi = v/a0` at each angle.
+    pub psi: Vec<f64>,
+    /// `z_p = A4/A2`.
+    pub z_particular: f64,
+    /// The load-point value `z(0)`.
+    pub z_load: f64,
+    /// `z(0) - z_p`.
+    pub load_point_deflection: f64,
+    /// The roots of the cubic, when the method used them.
+    pub roots: Option<RootsReport>,
+    /// The integral of `z` around the ring.
+    pub integral_of_z: f64,
+    /// The tangential closure gap (integral of `psi'` around the ring, `docs/MATH.md`
+    /// section 7).
+    pub closure_gap: f64,
+    /// `psi(pi) - psi(-pi)` read off the answer directly (equal to the closure gap).
+    pub psi_jump: f64,
+    /// How the solve went.
+    pub diagnostics: RunDiagnostics,
+}
+
+/// Why a method failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MethodError {
+    /// The closed form or series refused the input.
+    #[error(transparent)]
+    Analytic(#[from] AnalyticError),
+    /// A collocation method failed (regime, singular system, solver).
+    #[error(transparent)]
+    Formulation(#[from] formulations::FormulationError),
+    /// An angle is not finite.
+    #[error("theta[{index}] = {value}: must be finite")]
+    Theta {
+        /// Position in the list.
+        index: usize,
+        /// The value given.
+        value: f64,
+    },
+    /// A result came out non-finite (never printed).
+    #[error("{method}: {quantity} is not finite at these inputs")]
+    NonFinite {
+        /// The method.
+        method: Method,
+        /// Which result.
+        quantity: &'static str,
+    },
+    /// A closed-form method was passed where a collocation method was needed (internal).
+    #[error("{method} is not a collocation method")]
+    NotCollocation {
+        /// The method.
+        method: Method,
+    },
+}
+
+/// Checks that every angle is finite.
+///
+/// # Errors
+/// [`MethodError::Theta`] naming the first bad angle.
+pub fn check_angles(thetas: &[f64]) -> Result<(), MethodError> {
+    match thetas.iter().enumerate().find(|(_, t)| !t.is_finite()) {
+        Some((index, &value)) => Err(MethodError::Theta { index, value }),
+        None => Ok(()),
+    }
+}
+
+/// Reads a [`MethodResult`] off a solved method at the angles `thetas` (time and repeats as
+/// given; nothing is re-solved).
+///
+/// # Errors
+/// [`MethodError::NonFinite`] if any value is not finite.
+pub fn evaluate(
+    solved: &Solved,
+    thetas: &[f64],
+    solve_seconds: f64,
+    repeats: u32,
+) -> Result<MethodResult, MethodError> {
+    let r = solved.response();
+    let method = r.method();
+    let z: Vec<f64> = thetas.iter().map(|&t| r.z(t)).collect();
+    let psi: Vec<f64> = thetas.iter().map(|&t| r.psi(t)).collect();
+    let result = MethodResult {
+        method,
+        regime: r.coefficients().regime(),
+        theta: thetas.to_vec(),
+        z,
+        psi,
+        z_particular: r.z_particular(),
+        z_load: r.z_load(),
+        load_point_deflection: r.load_point_deflection(),
+        roots: solved.roots(),
+        integral_of_z: r.integral_of_z(),
+        closure_gap: r.closure_gap(),
+        psi_jump: r.psi(PI) - r.psi(-PI),
+        diagnostics: RunDiagnostics {
+            solve_seconds,
+            repeats,
+            series: match solved {
+                Solved::RingSeries(s) => Some(SeriesDiagnostics {
+                    series_terms: s.terms(),
+                    truncation_bound_z: s.bound_z(),
+                    truncation_bound_psi: s.bound_psi(),
+                }),
+                _ => None,
+            },
+            collocation: match solved {
+                Solved::Collocation(s) => Some(s.diagnostics()),
+                _ => None,
+            },
+        },
+    };
+    let bad = |quantity| Err(MethodError::NonFinite { method, quantity });
+    if !result.z.iter().all(|v| v.is_finite()) || !result.z_load.is_finite() {
+        return bad("z");
+    }
+    if !result.psi.iter().all(|v| v.is_finite()) || !result.psi_jump.is_finite() {
+        return bad("psi");
+    }
+    if !result.closure_gap.is_finite() || !result.integral_of_z.is_finite() {
+        return bad("the closure gap");
+    }
+    Ok(result)
+}
+
+/// Solves the ring for `groups` by `method` `repeats` times (at least once) and evaluates the
+/// last solve at the angles `thetas` (radians from the load). The reported time is the median
+/// over the repeats of the solve and the evaluation at `thetas`.
+///
+/// # Errors
+/// [`MethodError::Theta`] for a non-finite angle, [`MethodError::Analytic`] or
+/// [`MethodError::Formulation`] when the method refuses the input, [`MethodError::NonFinite`]
+/// if any result is not finite.
+pub fn run_method(
+    method: Method,
+    groups: &Groups,
+    thetas: &[f64],
+    options: &MethodOptions,
+    repeats: u32,
+) -> Result<(Solved, MethodResult), MethodError> {
+    check_angles(thetas)?;
+    let c = Coefficients::new(groups);
+    let repeats = repeats.max(1);
+    let mut times = Vec::with_capacity(repeats as usize);
+    let mut last = None;
+    for _ in 0..repeats {
+        let start = Instant::now();
+        let solved = solve_method(method, &c, options)?;
+        let r = solved.response();
+        for &t in thetas {
+            std::hint::black_box((r.z(t), r.psi(t)));
+        }
+        times.push(start.elapsed().as_secs_f64());
+        last = Some(solved);
+    }
+    let solved = last.ok_or(MethodError::NonFinite {
+        method,
+        quantity: "the solve (no repeat ran)",
+    })?;
+    let seconds = shell::median(&times).unwrap_or(0.0);
+    let result = evaluate(&solved, thetas, seconds, repeats)?;
+    Ok((solved, result))
+}
