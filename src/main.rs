@@ -1,5 +1,7 @@
 //! `ringstiff`: the command line. See `ringstiff --help`.
 
+#![warn(missing_docs)]
+
 use clap::error::ErrorKind;
 use clap::Parser;
 use ringstiff::cli::{clap_error::OneLine, run, Cli};

@@ -53,8 +53,8 @@ pub enum Solved {
     RingClosed(RingClosed),
     /// The complete ring as a series.
     RingSeries(RingSeries),
-    /// A collocation solution.
-    Collocation(RingSolution),
+    /// A collocation solution (boxed: it is much larger than the closed forms).
+    Collocation(Box<RingSolution>),
 }
 
 impl Solved {
@@ -64,7 +64,7 @@ impl Solved {
             Solved::Eq15(r) => r,
             Solved::RingClosed(r) => r,
             Solved::RingSeries(r) => r,
-            Solved::Collocation(r) => r,
+            Solved::Collocation(r) => r.as_ref(),
         }
     }
 
@@ -103,7 +103,7 @@ pub fn solve_method(
         )?),
         collocation => {
             let f = Formulation::of(collocation).ok_or(MethodError::NotCollocation { method })?;
-            Solved::Collocation(formulations::solve(c, f, &options.collocation)?)
+            Solved::Collocation(Box::new(formulations::solve(c, f, &options.collocation)?))
         }
     })
 }

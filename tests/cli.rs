@@ -46,7 +46,7 @@ fn solve_json_has_the_contract_fields() {
             p["load_point_deflection_in"].is_number()
                 && p["dynamic_stiffness_lb_per_in"].is_number()
         );
-        // MATH.md section 8: 0.0207 in (Eq. 15) and 0.0194 in (complete ring) per lb at 400 rpm.
+        // docs/MATH.md section 8: 0.0207 in (Eq. 15) and 0.0194 in (complete ring) per lb at 400 rpm.
         let d = p["load_point_deflection_in"].as_f64().unwrap();
         let want = if method == "eq15" { -0.0207 } else { -0.0194 };
         assert!((d - want).abs() < 0.00005, "{method}: {d}");
@@ -191,7 +191,7 @@ fn table1_json_compares_the_paper() {
             r["eq15_in"].as_f64().unwrap(),
             r["ring_closed_in"].as_f64().unwrap(),
         );
-        // Linear in the load, Eq. 15 about 7% above the complete ring (MATH.md section 7).
+        // Linear in the load, Eq. 15 about 7% above the complete ring (docs/MATH.md section 7).
         assert!((e / c - 1.07).abs() < 0.005, "{e} {c}");
         assert!((e - load * 0.02074).abs() < 1e-4 * load.abs());
     }

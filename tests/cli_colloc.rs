@@ -75,7 +75,7 @@ fn collocation_methods_keep_the_json_contract() {
         assert_eq!(floats(&v["z"]).len(), theta.len());
         assert!((v["z_load"].as_f64().unwrap() - closed["z_load"].as_f64().unwrap()).abs() < 1e-3);
         assert_eq!(d["geometry"], if half { "half-ring" } else { "two-region" });
-        // MATH.md section 8: 0.0207 in (Eq. 15) and 0.0194 in (complete ring) per lb at 400 rpm.
+        // docs/MATH.md section 8: 0.0207 in (Eq. 15) and 0.0194 in (complete ring) per lb at 400 rpm.
         let defl = v["physical"]["load_point_deflection_in"].as_f64().unwrap();
         let want = if method == "colloc-dodge" {
             -0.0207

@@ -180,7 +180,7 @@ fn paper_model_at_400_rpm_gives_the_closure_gap_and_deflections_of_math_md() {
     let dodge = collocation(&c, Method::CollocDodge, Geometry::TwoRegion);
     let ring = collocation(&c, Method::CollocCoupled, Geometry::HalfRing);
     let physical = |s: &formulations::RingSolution| {
-        let r = evaluate(&Solved::Collocation(s.clone()), &[0.0], 0.0, 1).unwrap();
+        let r = evaluate(&Solved::Collocation(Box::new(s.clone())), &[0.0], 0.0, 1).unwrap();
         PhysicalReport::new("dodge1965", &model, &r)
     };
     let (pd, pr) = (physical(&dodge), physical(&ring));

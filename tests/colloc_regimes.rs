@@ -3,11 +3,9 @@
 
 mod colloc_support;
 
-use bvp::{Domain, Problem, SolverOptions};
 use colloc_support::*;
 use formulations::{
-    deflection_scale, dodge, eq6_scale, solve, CollocationOptions, Eq6, Formulation,
-    FormulationError, Geometry, Modes,
+    deflection_scale, solve, CollocationOptions, Formulation, FormulationError, Geometry,
 };
 use ringstiff::methods::{solve_method, Method, MethodError, MethodOptions};
 use shell::{critical_wbar2, Coefficients, Groups, Load, Model, Ring, Speed};
@@ -21,7 +19,6 @@ fn on(geometry: Geometry) -> CollocationOptions {
 fn form(m: Method) -> Formulation {
     Formulation::of(m).expect("a collocation method")
 }
-use std::f64::consts::PI;
 
 fn paper(rpm: f64) -> Groups {
     Model::new(
@@ -31,20 +28,6 @@ fn paper(rpm: f64) -> Groups {
     )
     .groups()
     .unwrap()
-}
-
-#[test]
-fn at_rest_eq6_routes_refuse_and_point_to_the_coupled_route() {
-    let c = Coefficients::new(&paper(0.0));
-    for (route, geometry) in [
-        (Method::CollocDodge, Geometry::TwoRegion),
-        (Method::CollocRing, Geometry::TwoRegion),
-        (Method::CollocRing, Geometry::HalfRing),
-    ] {
-        let e = solve(&c, form(route), &on(geometry)).unwrap_err();
-        assert!(matches!(e, FormulationError::Static { .. }), "{e:?}");
-        assert!(e.to_string().contains("colloc-coupled"), "{e}");
-    }
 }
 
 #[test]
@@ -154,58 +137,6 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
         })
         .collect();
     assert!(conds[2] > 10.0 * conds[0], "{conds:?}");
-}
-
-#[test]
-fn dodge_closure_at_the_load_is_ill_conditioned_and_at_the_far_ends_is_not() {
-    // Both state the same twelve conditions (a mode's coefficient is zero at 0+ iff at pi-);
-    // imposing the growing modes' conditions at the load costs a factor ~ e^{2 a2 pi}.
-    let c = Coefficients::new(&paper(400.0));
-    let m = Modes::new(&c).unwrap();
-    let l = eq6_scale(&c);
-    let opts = CollocationOptions::DEFAULT.solver_options(&c, Formulation::DodgeClosure);
-    let cond = |bc| {
-        let domain = Domain::new(vec![-PI * l, 0.0, PI * l]).unwrap();
-        let p = Problem::new(Eq6::with_scale(&c, l), bc, domain).unwrap();
-        // One pass on a fixed mesh, fine enough for a loose tolerance.
-        let o = SolverOptions {
-            atol: 1e-3,
-            rtol: 1e-3,
-            initial_intervals: 32,
-            max_mesh_iterations: 1,
-            ..opts.clone()
-        };
-        match bvp::solve(&p, &o) {
-            Ok(s) => s.diagnostics().condition_estimate,
-            Err(bvp::BvpError::MeshLimit { .. }) => f64::INFINITY,
-            Err(e) => panic!("{e}"),
-        }
-    };
-    let far = cond(dodge::conditions(&c, &m, l));
-    let near = cond(dodge::conditions_at_load(&c, &m, l));
-    assert!(
-        near > 1e3 * far,
-        "at the load {near:e}, at the far ends {far:e}"
-    );
-}
-
-#[test]
-fn options_out_of_range_are_typed_errors() {
-    let c = Coefficients::new(&paper(400.0));
-    for (tol, k) in [(0.0, 6), (f64::NAN, 6), (1e-10, 0), (1e-10, 8), (2.0, 6)] {
-        let o = CollocationOptions {
-            tol,
-            k,
-            ..on(Geometry::HalfRing)
-        };
-        let e = solve(&c, Formulation::CompleteRing, &o).unwrap_err();
-        assert!(matches!(e, FormulationError::InvalidOption { .. }), "{e:?}");
-    }
-    let e = solve(&c, Formulation::DodgeClosure, &on(Geometry::HalfRing));
-    assert!(matches!(
-        e,
-        Err(FormulationError::UnsupportedGeometry { .. })
-    ));
 }
 
 #[test]

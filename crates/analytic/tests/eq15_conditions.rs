@@ -60,7 +60,7 @@ fn eq15_meets_13a_to_13f_and_eq6_over_speeds() {
 
 #[test]
 fn eq15_does_not_meet_the_fifth_derivative_jump() {
-    // MATH.md section 4: the complete ring also needs [z^V] = -2 A1 P*; Eq. 15 misses it.
+    // docs/MATH.md section 4: the complete ring also needs [z^V] = -2 A1 P*; Eq. 15 misses it.
     let c = paper(4.068e-5, -1.0);
     let e = Eq15::new(&c).unwrap();
     let jump = e.derivatives_on(0.0, Side::Right)[5] - e.derivatives_on(0.0, Side::Left)[5];
@@ -73,7 +73,7 @@ fn eq15_does_not_meet_the_fifth_derivative_jump() {
 
 #[test]
 fn eq15_closure_gap_matches_math_md() {
-    // MATH.md section 7: paper's model, 400 rpm, 1 lb inward: a0 * gap = 8.87e-3 in.
+    // docs/MATH.md section 7: paper's model, 400 rpm, 1 lb inward: a0 * gap = 8.87e-3 in.
     use shell::{Coefficients, Load, Model, Ring, Speed};
     let ring = Ring::dodge1965();
     let m = Model::new(

@@ -32,7 +32,7 @@ fn static_ring_is_refused_by_the_closed_forms() {
 #[test]
 fn past_the_critical_speed_is_refused_by_the_closed_forms() {
     let wc = critical_wbar2(&paper_groups(1e-5, -1.0)).unwrap();
-    // MATH.md section 3: about 3031 rpm, wbar^2/alpha^2 about 74.9.
+    // docs/MATH.md section 3: about 3031 rpm, wbar^2/alpha^2 about 74.9.
     assert!(
         (wc / 3.121e-5 - 74.9).abs() < 0.05,
         "wbar2_c / alpha2 = {}",
@@ -60,7 +60,7 @@ fn past_the_critical_speed_is_refused_by_the_closed_forms() {
 
 #[test]
 fn modal_resonance_of_the_series_is_a_typed_error() {
-    // MATH.md section 6: D(6) = 0 near 3035 rpm for the paper's model. Find it by bisection on
+    // docs/MATH.md section 6: D(6) = 0 near 3035 rpm for the paper's model. Find it by bisection on
     // the sign of D(6) just past the critical speed.
     let wc = critical_wbar2(&paper_groups(1e-5, -1.0)).unwrap();
     let d6 = |w: f64| Coefficients::new(&paper_groups(w, -1.0)).modal_stiffness(6.0);

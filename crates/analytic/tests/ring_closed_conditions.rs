@@ -1,4 +1,4 @@
-//! The complete ring in closed form meets all six jump conditions at the load (MATH.md
+//! The complete ring in closed form meets all six jump conditions at the load (docs/MATH.md
 //! section 4), periodicity of z..z^V at +-pi, Eq. 6 and the coupled Eqs. 5a, to 1e-10 relative.
 
 mod common;
@@ -58,7 +58,7 @@ fn check(wbar2: f64, pstar: f64) {
             );
         }
     }
-    // psi is continuous with psi' at the load and zero there and at +-pi (MATH.md section 6).
+    // psi is continuous with psi' at the load and zero there and at +-pi (docs/MATH.md section 6).
     let (pr, pl) = (
         r.psi_derivatives_on(0.0, Side::Right),
         r.psi_derivatives_on(0.0, Side::Left),

@@ -18,7 +18,7 @@ use shell::Coefficients;
 ///   `+-i b1` modes (one long wave `C1 cos b1 theta + C2 sin b1 theta` shared across the load).
 ///
 /// For a solution of Eq. 6 on a region, `c_j(theta) = c_j(0) e^{q_j theta}`, so "zero at `0+`"
-/// (MATH.md's wording) and "zero at `pi-`" are the same condition. This function imposes the
+/// (docs/MATH.md's wording) and "zero at `pi-`" are the same condition. This function imposes the
 /// growing modes' conditions where those modes are largest, at `pi-` and `-pi+`: the problem is
 /// then well conditioned. Imposed at the load ([`conditions_at_load`]) the same closure has a
 /// condition number of order `e^{2 a2 pi}` (about `1e11` for the paper's model: a perturbation

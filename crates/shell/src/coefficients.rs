@@ -5,7 +5,7 @@ use crate::groups::Groups;
 use serde::Serialize;
 use std::f64::consts::PI;
 
-/// Coefficients of the coupled equations (Eq. 5a, corrected, MATH.md section 2)
+/// Coefficients of the coupled equations (Eq. 5a, corrected, docs/MATH.md section 2)
 ///
 /// ```text
 /// z'''' + A1 z'' + A2 z + A3 psi' = A4 + 2 P* delta(theta1)
@@ -94,14 +94,14 @@ impl Coefficients {
         cubic_discriminant(self.h1, self.h2, self.h3)
     }
 
-    /// The modal stiffness of the complete ring for wavenumber `n` (MATH.md section 6):
+    /// The modal stiffness of the complete ring for wavenumber `n` (docs/MATH.md section 6):
     /// `D(n) = n^4 - A1 n^2 + A2 + A3^2 n^2 / (A5 n^2 + A4)`, with `n` in floating point.
     pub fn modal_stiffness(&self, n: f64) -> f64 {
         let n2 = n * n;
         n2 * n2 - self.a1 * n2 + self.a2 + self.a3 * self.a3 * n2 / (self.a5 * n2 + self.a4)
     }
 
-    /// The tangential closure gap (MATH.md section 7): the integral of `psi'` around the ring,
+    /// The tangential closure gap (docs/MATH.md section 7): the integral of `psi'` around the ring,
     /// from integrating the first of Eqs. 5a around the ring (delta included):
     ///
     /// ```text

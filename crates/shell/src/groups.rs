@@ -4,7 +4,7 @@ use crate::critical::first_critical_wbar2;
 use crate::error::{finite, non_negative, positive, ModelError, Parameter};
 use serde::Serialize;
 
-/// The four dimensionless groups of Dodge (1965), Eqs. 1, 5 and 13 (corrected, MATH.md section 1):
+/// The four dimensionless groups of Dodge (1965), Eqs. 1, 5 and 13 (corrected, docs/MATH.md section 1):
 ///
 /// ```text
 /// alpha^2 = h^2 / (12 a0^2)      wbar^2 = Omega^2 a0^2 rho / E
@@ -106,7 +106,7 @@ impl Groups {
         )
     }
 
-    /// `mu^2 = wbar^2 / (1 - wbar^2)` (MATH.md section 3).
+    /// `mu^2 = wbar^2 / (1 - wbar^2)` (docs/MATH.md section 3).
     pub fn mu2(&self) -> f64 {
         self.wbar2 / (1.0 - self.wbar2)
     }

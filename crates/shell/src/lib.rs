@@ -7,7 +7,7 @@
 //! (1965): a thin band of radius `a0`, thickness `h`, width `b`, extension modulus `E` and density
 //! `rho`, on a radial elastic foundation of modulus `k`, spinning at `Omega` under a point load `P`
 //! that stands still in space at `theta1 = 0`. In the space-fixed frame the steady state obeys
-//! (Eq. 5a, corrected as in MATH.md section 2)
+//! (Eq. 5a, corrected as in docs/MATH.md section 2)
 //!
 //! ```text
 //! z'''' + A1 z'' + A2 z + A3 psi' = A4 + 2 P* delta(theta1)

@@ -85,7 +85,7 @@ impl Ring {
         )
     }
 
-    /// The paper's experimental model (Dodge 1965, "Experimental measurements"; MATH.md section 8).
+    /// The paper's experimental model (Dodge 1965, "Experimental measurements"; docs/MATH.md section 8).
     ///
     /// The OCR of the paper garbles the constants as `k = 27 lb/in.^3, Eh^3 = 55 lb-in.^2 =
     /// 3.121 x 10^-5, a0 = 3.875 in., and rho h = 1.51 x 10^-5 slug-ft/in.^3`. The reading used
@@ -102,7 +102,7 @@ impl Ring {
     ///
     /// Derived: `h` = 0.07499 in, `E = 55 / h^3` = 1.304e5 psi, `rho = 1.51e-5 / h` =
     /// 2.014e-4 lb s^2/in^4, `P*/P` = 1.638 per lb, `wbar^2` = 4.068e-5 at 400 rpm, and
-    /// `kbar` = 0.041454 (MATH.md prints 0.04146, which follows from `h` rounded to 0.0750 in;
+    /// `kbar` = 0.041454 (docs/MATH.md prints 0.04146, which follows from `h` rounded to 0.0750 in;
     /// this preset keeps the printed `alpha^2` exact instead).
     pub fn dodge1965() -> Self {
         let radius_in = 3.875;

@@ -120,7 +120,7 @@ fn a_model_past_the_membrane_speed_is_rejected() {
 fn preset_matches_math_md_section_8() {
     let ring = Ring::dodge1965();
     let ip = ring.inch_pound();
-    // Agreement to the digits MATH.md prints: within half a unit of the last printed digit,
+    // Agreement to the digits docs/MATH.md prints: within half a unit of the last printed digit,
     // `digits` being the number of significant digits printed.
     let rel = |a: f64, b: f64, digits: f64| {
         let unit = 10f64.powf(b.abs().log10().floor() - (digits - 1.0));
@@ -149,7 +149,7 @@ fn preset_matches_math_md_section_8() {
         .groups()
         .unwrap();
         assert!(rel(g.wbar2(), w2, 4.0), "wbar2 at {rpm} = {}", g.wbar2());
-        // MATH.md prints kbar = 0.04146, which follows from h rounded to 0.0750 in; with
+        // docs/MATH.md prints kbar = 0.04146, which follows from h rounded to 0.0750 in; with
         // alpha^2 = 3.121e-5 as printed, kbar = 0.041454 (agreeing to the 3 digits both share).
         assert!(rel(g.kbar(), 0.0415, 3.0) && (g.alpha2() - 3.121e-5).abs() < 1e-15);
     }
@@ -174,7 +174,7 @@ fn regimes_and_critical_speed() {
         Coefficients::new(&g(3040.0)).regime(),
         Regime::Supercritical
     );
-    // MATH.md section 3: about 3031 rpm.
+    // docs/MATH.md section 3: about 3031 rpm.
     let wc = critical_wbar2(&g(400.0)).unwrap();
     let rpm = ring.speed_for_wbar2(wc).rpm();
     assert!((rpm - 3031.0).abs() < 1.0, "critical speed {rpm} rpm");

@@ -1,61 +1,12 @@
-//! Shared helpers for the analytic tests: the reference cases and tolerance checks.
+//! Shared helpers for the analytic tests: the reference cases (read by `shell::reference`) and
+//! tolerance checks.
 #![allow(dead_code)]
 
-use serde_json::Value;
 use shell::{Coefficients, Groups};
 
-/// One case of `data/reference/dodge-public-cases.json`, parsed to `f64`.
-pub struct Case {
-    pub groups: Groups,
-    pub theta: Vec<f64>,
-    pub z_eq15: Vec<f64>,
-    pub z_complete_ring: Vec<f64>,
-    pub z_particular: f64,
-    pub b1: f64,
-    pub a2: f64,
-    pub b2: f64,
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_str()
-        .expect("reference values are strings")
-        .parse()
-        .expect("reference values parse as f64")
-}
-
-fn nums(v: &Value) -> Vec<f64> {
-    v.as_array().expect("an array").iter().map(num).collect()
-}
-
-/// The public reference cases (40-digit values, read as f64).
-pub fn reference_cases() -> Vec<Case> {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/reference/dodge-public-cases.json"
-    );
-    let text = std::fs::read_to_string(path).expect("reference JSON is in data/reference");
-    let json: Value = serde_json::from_str(&text).expect("reference JSON parses");
-    json["cases"]
-        .as_array()
-        .expect("cases")
-        .iter()
-        .map(|c| Case {
-            groups: Groups::new(
-                num(&c["alpha2"]),
-                num(&c["wbar2"]),
-                num(&c["kbar"]),
-                num(&c["pstar"]),
-            )
-            .expect("reference groups are valid"),
-            theta: nums(&c["theta"]),
-            z_eq15: nums(&c["z_eq15"]),
-            z_complete_ring: nums(&c["z_complete_ring"]),
-            z_particular: num(&c["z_particular"]),
-            b1: num(&c["b1"]),
-            a2: num(&c["a2"]),
-            b2: num(&c["b2"]),
-        })
-        .collect()
+/// The public reference cases, through the project's one loader (`shell::reference`).
+pub fn reference_cases() -> Vec<shell::reference::PublicCase> {
+    shell::reference::public_cases().expect("reference JSON is in data/reference")
 }
 
 /// The paper's ring (alpha^2, kbar) with the given speed group and load.
