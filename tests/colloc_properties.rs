@@ -435,8 +435,12 @@ proptest! {
     }
 }
 
+/// A measurement behind the two narrowed regions ([`eq6_fraction`], [`coupled_meets_contract`]):
+/// 300 cases of the full ranges, each collocation method against its closed form on the dense
+/// angles, printing every case that misses its agreement. Run with
+/// `cargo test --release --test colloc_properties explore_failures -- --ignored --nocapture`.
 #[test]
-#[ignore]
+#[ignore = "a measurement: prints the cases where the solver misses its contract"]
 fn explore_failures() {
     let mut runner = proptest::test_runner::TestRunner::deterministic();
     let strategy = (ring(), fraction());

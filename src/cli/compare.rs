@@ -171,7 +171,7 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
         "vs ring",
         "vs eq15",
         "mesh",
-        "route + 257 evaluations [us]",
+        "solve + z, psi at 257 angles [us]",
     ]);
     let cell = |v: Option<f64>, f: &dyn Fn(f64) -> String| v.map_or("-".to_string(), f);
     let mut refused = Vec::new();
@@ -209,7 +209,7 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
     write!(out, "{}", t.render())?;
     writeln!(
         out,
-        "\nvs X: max over the angles of |z - z_X| / max |z_X| (ring: the closed form, or the series at\nrest). The complete-ring routes agree with each other; Eq. 15 and the Dodge closure differ from\nthem by what Eq. 15 leaves out (docs/MATH.md section 7)."
+        "\nvs X: max over the angles of |z - z_X| / max |z_X| (ring: the closed form, or the series at\nrest). The complete-ring methods agree with each other; Eq. 15 and the Dodge closure differ from\nthem by what Eq. 15 leaves out (docs/MATH.md section 7)."
     )?;
     for line in refused {
         writeln!(out, "refused: {line}")?;

@@ -25,13 +25,20 @@
 //! - [`Coefficients`]: `A1..A5`, `H1..H4`, `z_p`, `mu^2`, the modal stiffness `D(n)`, the
 //!   discriminant and [`Regime`] of the cubic, and the tangential [`Coefficients::closure_gap`].
 //! - [`ModelError`]: every rejected input, with the [`Parameter`], its value and the constraint.
+//! - [`Method`]: the user-facing ways of solving the ring (every error names one), and
+//!   [`Response`]: the interface every answer implements (`z`, `psi`, derivatives of `z`, the
+//!   integral of `z`, the closure gap, the load-point deflection), with [`agreement`] and
+//!   [`median`], the project's one agreement measure and one median.
+//! - [`mod@reference`]: the one loader of the repository's 40-digit reference data.
 //!
-//! The closed forms (Eq. 15, the complete ring) live in the `analytic` crate.
+//! The closed forms (Eq. 15, the complete ring) live in the `analytic` crate and the
+//! collocation formulations in `formulations`; both implement [`Response`] without seeing each
+//! other. This crate depends on neither the solver nor faer.
 //!
 //! ## Limitations
-//! `wbar^2 >= 1` is outside the model (rejected). At `Omega = 0` and at or past the critical speed
-//! the cubic changes character ([`Regime`]); routes that need the subcritical roots must refuse
-//! those inputs.
+//! `wbar^2 >= 1` is outside the model (rejected). At `Omega = 0` and at or past the first
+//! critical speed ([`Groups::critical_wbar2`], [`Model::critical_speed`]) the cubic changes
+//! character ([`Regime`]); methods that need the subcritical roots refuse those inputs.
 //!
 //! ## References
 //! Dodge (1965), Eqs. 1, 5, 5a, 6-10, 13; the corrected equations in `docs/MATH.md`.
