@@ -192,3 +192,45 @@ fn closure_gap_formula() {
     let want = (2.0 * std::f64::consts::PI * c.a4 + 2.0 * c.pstar - 0.4 - c.a2 * 0.01) / c.a3;
     assert!((gap - want).abs() <= 1e-14 * want.abs());
 }
+
+#[test]
+fn the_regime_is_set_by_the_first_critical_speed_also_on_thick_rings() {
+    // docs/MATH.md section 3.2: on a thick ring (alpha^2 = 1e-3, kbar = 1) the discriminant of
+    // the cubic vanishes first near wbar^2 = 0.065 and turns negative again past about 0.59.
+    let g = Groups::new(1e-3, 0.0, 1.0, -1.0).unwrap();
+    let wc = g.critical_wbar2().unwrap();
+    assert!((wc - 0.0651).abs() < 5e-4, "{wc}");
+    let at = |w2: f64| Coefficients::new(&g.with_wbar2(w2).unwrap());
+    // The discriminant changes sign at wc (bracketed to rounding).
+    assert!(at(wc * (1.0 - 1e-12)).discriminant() < 0.0);
+    assert!(at(wc * (1.0 + 1e-9)).discriminant() >= 0.0);
+    assert_eq!(at(0.5 * wc).regime(), Regime::Subcritical);
+    assert_eq!(at(wc).regime(), Regime::Supercritical);
+    assert_eq!(at(0.3).regime(), Regime::Supercritical);
+    let far = at(0.7);
+    assert!(far.discriminant() < 0.0, "negative again far past critical");
+    assert_eq!(far.regime(), Regime::Supercritical);
+    // The speed and load do not change the ring's critical speed.
+    assert_eq!(g.with_wbar2(0.3).unwrap().critical_wbar2().unwrap(), wc);
+    assert_eq!(g.with_pstar(5.0).unwrap().critical_wbar2().unwrap(), wc);
+    // A very thick ring on a stiff foundation has none below the membrane speed.
+    let none = Groups::new(3e-2, 0.0, 30.0, 1.0).unwrap();
+    let e = none.critical_wbar2().unwrap_err();
+    assert!(matches!(e, shell::ModelError::NoCriticalSpeed { .. }));
+    assert!(e.to_string().contains("no critical speed"), "{e}");
+    assert_eq!(
+        Coefficients::new(&none.with_wbar2(0.9).unwrap()).regime(),
+        Regime::Subcritical
+    );
+    // The paper's model, in rad/s and rpm.
+    let m = Model::new(
+        Ring::dodge1965(),
+        Speed::from_rpm(400.0).unwrap(),
+        Load::from_lb(-1.0).unwrap(),
+    );
+    let s = m.critical_speed().unwrap();
+    assert!(
+        (s.rpm() - 3031.5).abs() < 0.5
+            && (s.rad_per_s() - s.rpm() * std::f64::consts::PI / 30.0).abs() < 1e-9
+    );
+}
