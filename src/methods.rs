@@ -9,7 +9,9 @@
 //! and [`evaluate`] reads everything the report needs off the [`Response`] trait.
 
 use analytic::{AnalyticError, CubicRoots, Eq15, RingClosed, RingSeries};
-use formulations::{CollocationDiagnostics, CollocationOptions, Formulation, RingSolution};
+use formulations::{
+    CollocationDiagnostics, CollocationOptions, Formulation, Geometry, RingSolution,
+};
 use serde::Serialize;
 use shell::{Coefficients, Groups, Regime, Response};
 use std::f64::consts::PI;
@@ -40,6 +42,19 @@ impl Default for MethodOptions {
     fn default() -> Self {
         Self::DEFAULT
     }
+}
+
+/// The one list of methods that comparisons and tests iterate: every [`Method`] (on two
+/// regions), and the complete-ring collocation methods also on the half ring.
+pub fn variants() -> Vec<(Method, Geometry)> {
+    let mut out = Vec::new();
+    for m in Method::ALL {
+        out.push((m, Geometry::TwoRegion));
+        if matches!(m, Method::CollocRing | Method::CollocCoupled) {
+            out.push((m, Geometry::HalfRing));
+        }
+    }
+    out
 }
 
 /// A solved method: the closed form, the series or the collocation solution, each a

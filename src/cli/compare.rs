@@ -8,7 +8,7 @@
 
 use crate::cli::args::CompareArgs;
 use crate::cli::error::CliError;
-use crate::methods::{run_method, Method, MethodResult};
+use crate::methods::{run_method, variants, Method, MethodResult};
 use crate::output::report::PhysicalReport;
 use crate::output::table::TextTable;
 use formulations::Geometry;
@@ -16,19 +16,6 @@ use serde::Serialize;
 use shell::{agreement, Load, Model, Ring, Speed};
 use std::f64::consts::PI;
 use std::io::Write;
-
-/// The variants compared: every [`Method`], and the complete-ring collocation methods also on
-/// the half ring.
-pub fn variants() -> Vec<(Method, Geometry)> {
-    let mut out = Vec::new();
-    for m in Method::ALL {
-        out.push((m, Geometry::TwoRegion));
-        if matches!(m, Method::CollocRing | Method::CollocCoupled) {
-            out.push((m, Geometry::HalfRing));
-        }
-    }
-    out
-}
 
 /// One route's line of the comparison; a route that refuses these inputs (Eq. 15 at rest, say)
 /// has only `error`.

@@ -33,17 +33,7 @@ pub const RING_AGREEMENT: f64 = 1e-10;
 /// Eqs. 5 (it inherits `z`'s error, amplified by about `pi A2 / A3`, and `z'''`'s).
 pub const PSI_FROM_Z_AGREEMENT: f64 = 1e-9;
 
-/// Every method with the geometries it is solved on: the one list the tests iterate.
-pub fn variants() -> Vec<(Method, Geometry)> {
-    let mut out = Vec::new();
-    for m in Method::ALL {
-        out.push((m, Geometry::TwoRegion));
-        if matches!(m, Method::CollocRing | Method::CollocCoupled) {
-            out.push((m, Geometry::HalfRing));
-        }
-    }
-    out
-}
+pub use ringstiff::methods::variants;
 
 /// The complete-ring collocation variants (Eq. 6 and Eq. 5, two regions and half ring).
 pub fn ring_collocation() -> Vec<(Method, Geometry)> {
