@@ -1,4 +1,4 @@
-//! Cost of one solve of each collocation route at tolerance 1e-10 (k = 7, the routes' default) on the paper's model
+//! Cost of one solve of each collocation method at tolerance 1e-10 (k = 7, the routes' default) on the paper's model
 //! at 400 rpm (public case 1), from the coefficients to the solved problem with its closure gap.
 //! Goals: the two-region complete ring <= 100 us, the half rings (Eq. 6 and coupled) <= 50 us.
 //! The `solve` group times `bvp::solve` alone on the same problems, so that the cost of the
@@ -9,8 +9,8 @@
 use bvp::{solve, Domain, Problem};
 use criterion::{criterion_group, criterion_main, Criterion};
 use formulations::{
-    complete_ring, coupled, dodge, eq6_scale, CollocationOptions, Eq5, Eq6, Formulation as Route,
-    Geometry, Modes,
+    complete_ring, coupled, dodge, eq6_scale, CollocationOptions, Eq5, Eq6, Formulation, Geometry,
+    Modes,
 };
 use shell::{Coefficients, Groups};
 use std::f64::consts::PI;
@@ -24,27 +24,27 @@ fn routes(cr: &mut Criterion) {
     for (name, route, geometry) in [
         (
             "colloc-ring/two-region",
-            Route::CompleteRing,
+            Formulation::CompleteRing,
             Geometry::TwoRegion,
         ),
         (
             "colloc-ring/half-ring",
-            Route::CompleteRing,
+            Formulation::CompleteRing,
             Geometry::HalfRing,
         ),
         (
             "colloc-coupled/two-region",
-            Route::Coupled,
+            Formulation::Coupled,
             Geometry::TwoRegion,
         ),
         (
             "colloc-coupled/half-ring",
-            Route::Coupled,
+            Formulation::Coupled,
             Geometry::HalfRing,
         ),
         (
             "colloc-dodge/two-region",
-            Route::DodgeClosure,
+            Formulation::DodgeClosure,
             Geometry::TwoRegion,
         ),
     ] {
@@ -65,8 +65,8 @@ fn routes(cr: &mut Criterion) {
     }
     g.finish();
 
-    let so = opts.solver_options(&c, Route::CompleteRing);
-    let so_coupled = opts.solver_options(&c, Route::Coupled);
+    let so = opts.solver_options(&c, Formulation::CompleteRing);
+    let so_coupled = opts.solver_options(&c, Formulation::Coupled);
     let l = eq6_scale(&c);
     let two = |l: f64| Domain::new(vec![-PI * l, 0.0, PI * l]).unwrap();
     let half = |l: f64| Domain::interval(0.0, PI * l).unwrap();
