@@ -18,6 +18,10 @@ fn closed_forms(cr: &mut Criterion) {
         let groups = Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0).unwrap();
         b.iter(|| Coefficients::new(black_box(&groups)))
     });
+    // Groups::new locates the ring's first critical speed (docs/MATH.md section 3.2) once.
+    g.bench_function("groups (with the critical-speed scan)", |b| {
+        b.iter(|| Groups::new(black_box(3.121e-5), 4.068e-5, 0.04146, -1.0).unwrap())
+    });
     g.bench_function("roots", |b| {
         b.iter(|| CubicRoots::new(black_box(&c), shell::Method::Eq15).unwrap())
     });
