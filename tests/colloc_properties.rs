@@ -3,7 +3,8 @@
 //! either sign with `|P*|` log-uniform over `0.1..10`, speeds from rest to 0.95 of the first
 //! critical speed, and for the complete-ring methods also past it between resonances.
 //!
-//! Every error is measured on 300 angles that are not mesh points of any solution compared
+//! Every error is measured on at least 257 of 320 irrationally placed angles, those that are
+//! not within 1e-6 of a mesh point of any solution compared
 //! ([`colloc_support::off_mesh_angles`]), as `max |z_a - z_b| / max |z_b|`
 //! ([`shell::agreement`]). Regressions are kept in `tests/proptest-regressions/` (one file per
 //! suite file, `FileFailurePersistence::Direct`).
