@@ -21,6 +21,7 @@
 //! - [`Groups`]: `alpha^2`, `wbar^2`, `kbar`, `P*`, validated.
 //! - [`Coefficients`]: `A1..A5`, `H1..H4`, `z_p`, `mu^2`, the modal stiffness `D(n)`, the
 //!   discriminant and [`Regime`] of the cubic, and the tangential [`Coefficients::closure_gap`].
+//! - [`model_file::ModelFile`]: a model read from TOML or JSON with every unit stated.
 //! - [`ModelError`]: every rejected input, with the [`Parameter`], its value and the constraint.
 //!
 //! The closed forms (Eq. 15, the complete ring) live in the `analytic` crate.
@@ -51,6 +52,7 @@ mod coefficients;
 mod error;
 pub mod formulations;
 mod groups;
+pub mod model_file;
 mod regime;
 mod ring;
 pub mod units;

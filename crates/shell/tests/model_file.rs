@@ -1,0 +1,243 @@
+//! Model files: the shipped models, and every error path (one line naming the file, the field,
+//! the value and the constraint).
+
+use shell::model_file::{ModelFile, ModelFileError, ModelFormat};
+use shell::{Load, Ring, Speed};
+use std::path::{Path, PathBuf};
+
+fn repo_file(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(name)
+}
+
+const GOOD: &str = r#"
+name = "test"
+
+[ring]
+radius = { value = 3.875, unit = "in" }
+thickness = { value = 0.075, unit = "in" }
+width = { value = 1.0, unit = "in" }
+modulus = { value = 1.304e5, unit = "psi" }
+density = { value = 2.014e-4, unit = "lb s^2/in^4" }
+foundation = { value = 27, unit = "lb/in^3" }
+
+[operating]
+speed = { value = 400, unit = "rpm" }
+load = { value = -1, unit = "lb" }
+"#;
+
+fn toml_err(text: &str) -> ModelFileError {
+    ModelFile::parse(text, ModelFormat::Toml, Path::new("bad.toml")).expect_err("must be rejected")
+}
+
+fn json_err(text: &str) -> ModelFileError {
+    ModelFile::parse(text, ModelFormat::Json, Path::new("bad.json")).expect_err("must be rejected")
+}
+
+/// Every message is a single line that starts with the file's name.
+fn one_line(e: &ModelFileError, file: &str) -> String {
+    let m = e.to_string();
+    assert!(!m.contains('\n'), "not one line: {m}");
+    assert!(m.starts_with(file), "does not name the file: {m}");
+    m
+}
+
+#[test]
+fn the_shipped_paper_model_is_the_preset_to_the_bit() {
+    let file = ModelFile::read(repo_file("models/dodge1965.toml")).unwrap();
+    assert_eq!(file.ring, Ring::dodge1965());
+    assert_eq!(file.speed, Some(Speed::from_rpm(400.0).unwrap()));
+    assert_eq!(file.load, Some(Load::from_lb(-1.0).unwrap()));
+    assert_eq!(file.name.as_deref(), Some("dodge1965"));
+}
+
+#[test]
+fn the_shipped_si_example_is_the_paper_model_to_its_six_digits() {
+    let file = ModelFile::read(repo_file("models/example-si.json")).unwrap();
+    let (a, b) = (file.ring, Ring::dodge1965());
+    let close = |x: f64, y: f64| (x - y).abs() <= 5e-6 * y.abs();
+    assert!(close(a.radius_m(), b.radius_m()));
+    assert!(close(a.thickness_m(), b.thickness_m()));
+    assert!(close(a.width_m(), b.width_m()));
+    assert!(close(a.modulus_pa(), b.modulus_pa()));
+    assert!(close(a.density_kg_m3(), b.density_kg_m3()));
+    assert!(close(a.foundation_n_m3(), b.foundation_n_m3()));
+    assert!(close(file.speed.unwrap().rpm(), 400.0));
+    assert!(close(file.load.unwrap().lb(), -1.0));
+}
+
+#[test]
+fn json_and_toml_read_the_same_model_and_units_mix() {
+    let json = r#"{"ring": {
+        "radius": {"value": 3.875, "unit": "in"}, "thickness": {"value": 1.905, "unit": "mm"},
+        "width": {"value": 2.54, "unit": "cm"}, "modulus": {"value": 130.4, "unit": "ksi"},
+        "density": {"value": 2.014e-4, "unit": "lb s^2/in^4"},
+        "foundation": {"value": 27, "unit": "lb/in^3"}}}"#;
+    let file = ModelFile::parse(json, ModelFormat::Json, Path::new("m.json")).unwrap();
+    let ip = file.ring.inch_pound();
+    assert!((ip.thickness_in - 0.075).abs() < 1e-15);
+    assert!((ip.width_in - 1.0).abs() < 1e-15);
+    assert!((ip.modulus_psi - 1.304e5).abs() < 1e-9);
+    assert!(file.speed.is_none() && file.load.is_none());
+    let toml = ModelFile::parse(GOOD, ModelFormat::Toml, Path::new("m.toml")).unwrap();
+    assert!((toml.ring.inch_pound().radius_in - 3.875).abs() < 1e-15);
+}
+
+#[test]
+fn defaults_fill_what_the_file_leaves_out() {
+    let text = GOOD.replace("speed = { value = 400, unit = \"rpm\" }", "");
+    let file = ModelFile::parse(&text, ModelFormat::Toml, Path::new("m.toml")).unwrap();
+    let m = file
+        .model_or(
+            Speed::from_rpm(800.0).unwrap(),
+            Load::from_lb(-9.0).unwrap(),
+        )
+        .unwrap();
+    assert_eq!(m.speed, Speed::from_rpm(800.0).unwrap());
+    assert_eq!(m.load, Load::from_lb(-1.0).unwrap());
+}
+
+#[test]
+fn an_unknown_field_is_named_with_its_line() {
+    let e = toml_err(&GOOD.replace("width =", "widht ="));
+    let m = one_line(&e, "bad.toml:7:");
+    assert!(matches!(e, ModelFileError::Schema { line: 7, .. }), "{e:?}");
+    assert!(m.contains("unknown field `widht`"), "{m}");
+    // An unknown key inside a quantity and an unknown section.
+    let e = toml_err(&GOOD.replace("unit = \"in\" }", "unit = \"in\", tol = 1 }"));
+    assert!(
+        one_line(&e, "bad.toml:").contains("unknown field `tol`"),
+        "{e}"
+    );
+    let e = toml_err(&format!("{GOOD}\n[solver]\ntol = 1e-8\n"));
+    assert!(
+        one_line(&e, "bad.toml:").contains("unknown field `solver`"),
+        "{e}"
+    );
+    let e = json_err(r#"{"ring": {}, "extra": 1}"#);
+    assert!(matches!(e, ModelFileError::Schema { .. }), "{e:?}");
+}
+
+#[test]
+fn a_missing_field_is_named() {
+    let text: String = GOOD
+        .lines()
+        .filter(|l| !l.starts_with("modulus"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let e = toml_err(&text);
+    assert!(
+        one_line(&e, "bad.toml:").contains("missing field `modulus`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_missing_unit_names_the_field_the_value_and_the_accepted_units() {
+    let e = toml_err(&GOOD.replace("{ value = 27, unit = \"lb/in^3\" }", "27"));
+    assert!(matches!(e, ModelFileError::MissingUnit { value, .. } if value == 27.0));
+    assert_eq!(e.field(), Some("ring.foundation"));
+    let m = one_line(&e, "bad.toml: ring.foundation = 27: missing unit");
+    assert!(m.contains("\"lb/in^3\"") && m.contains("\"N/m^3\""), "{m}");
+    // A table with a value and no unit, in JSON.
+    let json = r#"{"ring": {"radius": {"value": 0.1}, "thickness": 1, "width": 1, "modulus": 1,
+        "density": 1, "foundation": 1}}"#;
+    let e = json_err(json);
+    one_line(&e, "bad.json: ring.radius = 0.1: missing unit");
+}
+
+#[test]
+fn a_missing_value_is_named() {
+    let e = toml_err(&GOOD.replace("value = 1.0, unit = \"in\"", "unit = \"in\""));
+    assert!(matches!(e, ModelFileError::MissingValue { .. }));
+    one_line(&e, "bad.toml: ring.width: missing value");
+}
+
+#[test]
+fn an_unknown_unit_lists_the_accepted_ones() {
+    let e = toml_err(&GOOD.replace("unit = \"psi\"", "unit = \"furlong\""));
+    assert_eq!(e.field(), Some("ring.modulus"));
+    let m = one_line(
+        &e,
+        "bad.toml: ring.modulus = 130400 furlong: unknown unit \"furlong\"",
+    );
+    assert!(m.contains("\"MPa\"") && m.contains("\"psi\""), "{m}");
+    // Units are checked per kind: a length is not a speed; names are case-sensitive.
+    let e = toml_err(&GOOD.replace("unit = \"rpm\"", "unit = \"in\""));
+    assert_eq!(e.field(), Some("operating.speed"));
+    let e = toml_err(&GOOD.replace("unit = \"psi\"", "unit = \"PSI\""));
+    assert!(matches!(e, ModelFileError::UnknownUnit { .. }));
+}
+
+#[test]
+fn negative_zero_and_non_finite_values_are_refused_in_the_files_unit() {
+    let cases = [
+        (
+            GOOD.replace("3.875", "-3.875"),
+            "bad.toml: ring.radius: radius a0 = -3.875 in: must be > 0",
+        ),
+        (
+            GOOD.replace("value = 0.075", "value = 0"),
+            "bad.toml: ring.thickness: thickness h = 0 in: must be > 0",
+        ),
+        (
+            GOOD.replace("value = 1.304e5", "value = nan"),
+            "bad.toml: ring.modulus: extension modulus E = NaN psi: must be finite",
+        ),
+        (
+            GOOD.replace("value = 2.014e-4", "value = inf"),
+            "bad.toml: ring.density: density rho = inf lb s^2/in^4: must be finite",
+        ),
+        (
+            GOOD.replace("value = 400", "value = -5"),
+            "bad.toml: operating.speed: speed Omega = -5 rpm: must be >= 0",
+        ),
+        (
+            GOOD.replace("value = -1,", "value = -inf,"),
+            "bad.toml: operating.load: load P = -inf lb: must be finite",
+        ),
+    ];
+    for (text, expected) in cases {
+        let e = toml_err(&text);
+        assert!(matches!(e, ModelFileError::Invalid { .. }), "{e:?}");
+        assert_eq!(e.to_string(), expected);
+    }
+}
+
+#[test]
+fn a_speed_at_the_membrane_wave_speed_is_refused() {
+    let e = toml_err(&GOOD.replace("value = 400,", "value = 4e6,"));
+    assert_eq!(e.field(), Some("operating.speed"));
+    assert!(one_line(&e, "bad.toml: operating.speed: wbar^2").contains("must be < 1"));
+}
+
+#[test]
+fn a_syntax_error_gives_its_line() {
+    let e = toml_err(&GOOD.replace("width = { value = 1.0,", "width = { value = 1.0"));
+    assert!(matches!(e, ModelFileError::Syntax { line: 7, .. }), "{e:?}");
+    one_line(&e, "bad.toml:7:");
+    let e = json_err("{\n  \"ring\": {\n    \"radius\": ,\n  }\n}");
+    assert!(matches!(e, ModelFileError::Syntax { line: 3, .. }), "{e:?}");
+    one_line(&e, "bad.json:3:");
+    // NaN is not JSON: a syntax error, never a NaN in the model.
+    let e = json_err(r#"{"ring": {"radius": {"value": NaN, "unit": "m"}}}"#);
+    assert!(matches!(e, ModelFileError::Syntax { line: 1, .. }), "{e:?}");
+}
+
+#[test]
+fn a_wrong_type_is_a_schema_error() {
+    let e = toml_err(&GOOD.replace("value = 3.875", "value = \"3.875\""));
+    assert!(matches!(e, ModelFileError::Schema { line: 5, .. }), "{e:?}");
+    one_line(&e, "bad.toml:5:");
+}
+
+#[test]
+fn unreadable_files_and_unknown_extensions_are_named() {
+    let e = ModelFile::read("no/such/model.toml").unwrap_err();
+    assert!(matches!(e, ModelFileError::Read { .. }));
+    one_line(&e, "no/such/model.toml: cannot read");
+    let e = ModelFile::read("model.yaml").unwrap_err();
+    assert!(matches!(e, ModelFileError::UnknownFormat { .. }));
+    one_line(&e, "model.yaml: unknown model file format");
+}
