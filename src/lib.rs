@@ -26,3 +26,4 @@ pub mod cli;
 pub mod colloc;
 pub mod output;
 pub mod routes;
+pub mod sweep;

@@ -1,0 +1,60 @@
+//! Parameter sweeps: grids of model parameters, their Cartesian product, shards, resumable
+//! output in JSON Lines or CSV, merges, and a parallel runner with one solver state per worker
+//! thread (issue 7, `ringstiff sweep`).
+//!
+//! The pieces, one file each:
+//! - [`SweepParameter`] and [`Inputs`] (`parameter.rs`): what can be swept, named as the physical
+//!   flags without dashes (`rpm`, `load-lb`, `foundation-lb-in3`, ...);
+//! - [`Grid`] (`grid.rs`): `NAME=START:STOP:COUNT`, `NAME=log:START:STOP:COUNT`, `NAME=v1,v2,...`;
+//! - [`cases`] (`case.rs`): the product of the grids over a base model, first grid outermost, with
+//!   a stable [`Case::index`];
+//! - [`Shard`] (`shard.rs`): `--shard I/N`, the cases with `index mod N = I - 1`;
+//! - [`Record`] and [`OutputFormat`] (`record.rs`): one output line, JSON Lines or CSV;
+//! - [`read_output`] and [`LineWriter`] (`output.rs`): read back an output (dropping a partial
+//!   last line), append whole lines;
+//! - [`merge`] (`merge.rs`): shards into one file ordered by case, written atomically;
+//! - [`run_sweep`], [`collect_sweep`], [`sweep_to_file`] (`runner.rs`): the parallel runner,
+//!   generic over the per-thread state and the per-case solve;
+//! - [`solve_case`] (`route_adapter.rs`): the per-case solve on today's routes.
+//!
+//! ## Example
+//! ```
+//! use ringstiff::routes::{Method, RouteOptions};
+//! use ringstiff::sweep::{cases, collect_sweep, solve_case, Grid, Inputs, RunSettings};
+//! use shell::{Load, Model, Ring, Speed};
+//!
+//! let base = Model::new(Ring::dodge1965(), Speed::from_rpm(400.0)?, Load::from_lb(-1.0)?);
+//! let grid: Grid = "load-lb=-3:-1:3".parse()?;
+//! let all = cases(&Inputs::from_model(&base), &[grid])?;
+//! let settings = RunSettings { threads: 1, progress: false };
+//! let options = RouteOptions::default();
+//! let records = collect_sweep(&all, &settings, || (), |_, c| {
+//!     solve_case(Method::RingClosed, &options, c)
+//! })?;
+//! // The ring is linear in the load: the same stiffness at every load (51.59 lb/in).
+//! let k: Vec<f64> = records.iter().map(|r| r.dynamic_stiffness_lb_per_in.unwrap()).collect();
+//! assert!((k[0] - 51.59).abs() < 0.01 && (k[0] - k[2]).abs() < 1e-9);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod case;
+mod error;
+mod grid;
+mod merge;
+mod output;
+mod parameter;
+mod record;
+mod route_adapter;
+mod runner;
+mod shard;
+
+pub use case::{cases, Case, CaseError, MAX_CASES};
+pub use error::SweepError;
+pub use grid::{Grid, GridError, MAX_GRID_VALUES};
+pub use merge::{merge, MergeSummary};
+pub use output::{format_of, read_output, ExistingLine, ExistingOutput, LineWriter};
+pub use parameter::{Inputs, SweepParameter};
+pub use record::{OutputFormat, Record, Status};
+pub use route_adapter::solve_case;
+pub use runner::{collect_sweep, run_sweep, sweep_to_file, RunSettings, SweepJob, SweepSummary};
+pub use shard::{Shard, ShardError};

@@ -1,0 +1,60 @@
+//! The per-case solve of `ringstiff sweep` on today's routes ([`crate::routes::run_route`]).
+//!
+//! This file is the one seam between the sweep machinery (cases, shards, resume, writers, the
+//! parallel runner, none of which knows about routes) and the solution routes. When the routes
+//! move behind one response trait, only this adapter changes.
+
+use super::case::Case;
+use super::record::Record;
+use crate::routes::{run_route, Method, RouteOptions};
+use shell::formulations::nearest_resonance;
+use shell::{critical_wbar2, Coefficients};
+use std::time::Instant;
+
+/// Solves one case by `method` and fills a [`Record`]: the load-point deflection
+/// `a0 (z(0) - z_p)`, the dynamic stiffness `P / (a0 (z(0) - z_p))` (absent at zero deflection or
+/// zero load), the closure gap `a0 * integral(psi')`, the regime, the critical speed, the nearest
+/// mode and, for the collocation routes, the solver's diagnostics. A refused case gives a record
+/// with status `error` and the route's message.
+pub fn solve_case(method: Method, options: &RouteOptions, case: &Case) -> Record {
+    let mut record = Record::new(case, method.name());
+    let start = Instant::now();
+    let model = match case.inputs.model() {
+        Ok(m) => m,
+        Err(e) => return Record::failed(case, method.name(), &e.to_string()),
+    };
+    let groups = match model.groups() {
+        Ok(g) => g,
+        Err(e) => return Record::failed(case, method.name(), &e.to_string()),
+    };
+    let result = match run_route(method, &groups, &[0.0], options) {
+        Ok(r) => r,
+        Err(e) => {
+            let mut r = Record::failed(case, method.name(), &e.to_string());
+            r.solve_seconds = Some(start.elapsed().as_secs_f64());
+            return r;
+        }
+    };
+    let a0_in = case.inputs.radius_in;
+    let deflection = a0_in * (result.z[0] - result.z_particular);
+    let load = case.inputs.load_lb;
+    let c = Coefficients::new(&groups);
+    let (mode, relative) = nearest_resonance(&c);
+    record.regime = Some(result.regime.name().to_string());
+    record.load_point_deflection_in = Some(deflection);
+    record.dynamic_stiffness_lb_per_in =
+        (deflection != 0.0 && load != 0.0).then(|| load / deflection);
+    record.closure_gap_in = Some(a0_in * result.closure_gap);
+    record.critical_rpm = critical_wbar2(&groups).map(|w| model.ring.speed_for_wbar2(w).rpm());
+    record.nearest_mode = Some(mode);
+    record.relative_modal_stiffness = Some(relative);
+    if let Some(d) = &result.diagnostics.collocation {
+        record.intervals = Some(d.intervals);
+        record.scaled_error_estimate = Some(d.scaled_error_estimate);
+        record.condition_estimate = Some(d.condition_estimate);
+        record.newton_iterations = Some(d.newton_iterations);
+        record.mesh_iterations = Some(d.mesh_iterations);
+    }
+    record.solve_seconds = Some(start.elapsed().as_secs_f64());
+    record
+}
