@@ -24,6 +24,7 @@
 
 pub mod cli;
 pub mod colloc;
+pub mod figures;
 pub mod output;
 pub mod routes;
 pub mod sweep;
