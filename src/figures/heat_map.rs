@@ -119,7 +119,7 @@ impl HeatMap {
         {
             let root = SVGBackend::with_string(&mut svg, self.size).into_drawing_area();
             root.fill(&WHITE).map_err(draw_error)?;
-            let (main, bar) = root.split_horizontally(self.size.0.saturating_sub(130));
+            let (main, bar) = root.split_horizontally(self.size.0.saturating_sub(150));
             let xr = (
                 self.x.scale.inverse(edges_x[0]),
                 self.x.scale.inverse(edges_x[tx.len()]),
@@ -273,7 +273,7 @@ impl HeatMap {
         let mut lines = Vec::new();
         let finite = self.z.iter().flatten().filter(|v| v.is_finite());
         if finite.clone().any(|&v| v < zmin || v > zmax) {
-            lines.push("beyond the bar: end colours".to_string());
+            lines.push("beyond the bar: its ends".to_string());
         }
         if self.z.iter().flatten().any(|v| !v.is_finite()) {
             lines.push(self.undefined_label.clone());
