@@ -26,5 +26,6 @@ pub mod cli;
 pub mod colloc;
 pub mod figures;
 pub mod output;
+pub mod report_html;
 pub mod routes;
 pub mod sweep;

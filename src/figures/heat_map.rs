@@ -205,8 +205,18 @@ impl HeatMap {
             .disable_mesh()
             .x_desc(&self.x.label)
             .y_desc(&self.y.label)
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
+            .x_label_formatter(&|v| {
+                tick_label(
+                    *v,
+                    xs.inverse(g.edges_x[g.tx.len()]) - xs.inverse(g.edges_x[0]),
+                )
+            })
+            .y_label_formatter(&|v| {
+                tick_label(
+                    *v,
+                    ys.inverse(g.edges_y[g.ty.len()]) - ys.inverse(g.edges_y[0]),
+                )
+            })
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .draw()
@@ -263,7 +273,7 @@ impl HeatMap {
             .disable_mesh()
             .disable_x_axis()
             .y_desc(&self.z_label)
-            .y_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v, zmax - zmin))
             .label_style(("sans-serif", 13))
             .axis_desc_style(("sans-serif", 15))
             .draw()

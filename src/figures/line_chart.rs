@@ -219,7 +219,7 @@ impl LineChart {
             .map_err(draw_error)?;
         let Some(axis) = y2 else {
             let mut chart = chart;
-            self.draw_mesh(&mut chart)?;
+            self.draw_mesh(&mut chart, x_range, y_range)?;
             self.draw_content(&mut chart, x_range, y_range)?;
             return draw_legend(&mut chart, self.legend);
         };
@@ -227,11 +227,11 @@ impl LineChart {
         // that the primary labels stay on the left.
         let (lo, hi) = (y_range.0 * axis.factor, y_range.1 * axis.factor);
         let mut chart = chart.set_secondary_coord(x_spec, lo..hi);
-        self.draw_mesh(&mut chart)?;
+        self.draw_mesh(&mut chart, x_range, y_range)?;
         chart
             .configure_secondary_axes()
             .y_desc(&axis.label)
-            .y_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v, hi - lo))
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .draw()
@@ -243,6 +243,8 @@ impl LineChart {
     fn draw_mesh<X, Y>(
         &self,
         chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<X, Y>>,
+        x_range: (f64, f64),
+        y_range: (f64, f64),
     ) -> Result<(), FigureError>
     where
         X: Ranged<ValueType = f64> + ValueFormatter<f64>,
@@ -252,8 +254,8 @@ impl LineChart {
             .configure_mesh()
             .x_desc(&self.x.label)
             .y_desc(&self.y.label)
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
+            .x_label_formatter(&|v| tick_label(*v, x_range.1 - x_range.0))
+            .y_label_formatter(&|v| tick_label(*v, y_range.1 - y_range.0))
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .light_line_style(RGBColor(238, 238, 238))
@@ -357,9 +359,10 @@ impl LineChart {
     }
 }
 
-/// A tick label without trailing zeros: `500`, `0.025`, `1.5e-5`.
-pub(crate) fn tick_label(v: f64) -> String {
-    if v == 0.0 {
+/// A tick label without trailing zeros: `500`, `0.025`, `1.5e-5`; `span` is the axis's extent,
+/// below a billionth of which a value is rounding noise and reads `0`.
+pub(crate) fn tick_label(v: f64, span: f64) -> String {
+    if v == 0.0 || v.abs() < 1e-9 * span.abs() {
         return "0".to_string();
     }
     let a = v.abs();
@@ -442,11 +445,12 @@ mod tests {
 
     #[test]
     fn tick_labels_drop_trailing_zeros() {
-        assert_eq!(tick_label(500.0), "500");
-        assert_eq!(tick_label(0.025), "0.025");
-        assert_eq!(tick_label(-2.5), "-2.5");
-        assert_eq!(tick_label(1.5e-5), "1.5e-5");
-        assert_eq!(tick_label(2e7), "2e7");
-        assert_eq!(tick_label(0.0), "0");
+        assert_eq!(tick_label(500.0, 1e3), "500");
+        assert_eq!(tick_label(0.025, 0.1), "0.025");
+        assert_eq!(tick_label(-2.5, 10.0), "-2.5");
+        assert_eq!(tick_label(1.5e-5, 1e-4), "1.5e-5");
+        assert_eq!(tick_label(2e7, 1e8), "2e7");
+        assert_eq!(tick_label(0.0, 1.0), "0");
+        assert_eq!(tick_label(-2.220446049250313e-16, 2.0), "0");
     }
 }
