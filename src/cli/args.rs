@@ -22,6 +22,11 @@ pub enum Command {
     /// Every route side by side on the paper's model: deflection, stiffness, closure gap,
     /// agreement and time.
     Compare(CompareArgs),
+    /// Sweep model parameters over grids by one method, into JSON Lines or CSV (sharded,
+    /// resumable).
+    Sweep(Box<crate::cli::sweep::SweepArgs>),
+    /// Join the outputs of sweep shards into one file ordered by case.
+    Merge(crate::cli::sweep::MergeArgs),
 }
 
 /// A named physical model.

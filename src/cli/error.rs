@@ -32,6 +32,9 @@ pub enum CliError {
     /// Output failed.
     #[error("writing output: {0}")]
     Io(#[from] std::io::Error),
+    /// `sweep` or `merge` failed (model file, grids, output).
+    #[error(transparent)]
+    Sweep(Box<crate::cli::sweep::SweepCommandError>),
     /// JSON serialization failed.
     #[error("writing JSON: {0}")]
     Json(#[from] serde_json::Error),

@@ -1,9 +1,11 @@
-//! The command line: arguments, the `solve`, `table1` and `compare` jobs, and their errors.
+//! The command line: arguments, the `solve`, `table1`, `compare`, `sweep` and `merge` jobs, and
+//! their errors.
 
 pub mod args;
 pub mod compare;
 pub mod error;
 pub mod solve;
+pub mod sweep;
 pub mod table1;
 
 pub use args::{Cli, Command, CompareArgs, Preset, SolveArgs, Table1Args};
@@ -21,5 +23,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Some(Command::Solve(a)) => solve::run(&a, out),
         Some(Command::Table1(a)) => table1::run(&a, out),
         Some(Command::Compare(a)) => compare::run(&a, out),
+        Some(Command::Sweep(a)) => sweep::run(&a, out),
+        Some(Command::Merge(a)) => sweep::run_merge(&a, out),
     }
 }

@@ -1,0 +1,265 @@
+//! `ringstiff sweep` and `ringstiff merge`: parameter sweeps on today's routes, written as JSON
+//! Lines or CSV, sharded, resumable; and the merge of shard outputs.
+//!
+//! ```text
+//! ringstiff sweep --method ring-closed --grid rpm=0:3000:31 --grid load-lb=-5:-1:5 --out s.jsonl
+//! ringstiff sweep ... --shard 2/8 --out part-2.jsonl        # the 2nd of 8 parts
+//! ringstiff merge --out all.jsonl part-*.jsonl              # the same file as one run
+//! ```
+//!
+//! The base model is `--model FILE` (TOML or JSON, see `shell::model_file`) or the paper's, with
+//! 400 rpm and 1 lb inward where the file gives no speed or load; the physical flags override it,
+//! and the grids vary it. Everything is validated before the output is opened.
+
+use crate::cli::error::{flag_for, CliError};
+use crate::routes::{Method, RouteOptions};
+use crate::sweep::{
+    cases, merge, solve_case, sweep_to_file, CaseError, Grid, Inputs, RunSettings, Shard,
+    SweepError, SweepJob, SweepParameter,
+};
+use shell::model_file::{ModelFile, ModelFileError};
+use shell::{Load, Model, Ring, Speed};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+/// Arguments of `ringstiff sweep`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepArgs {
+    /// Solution method for every case.
+    #[arg(long, value_enum, default_value_t = Method::RingClosed)]
+    pub method: Method,
+    /// A swept parameter: NAME=START:STOP:COUNT (linear, inclusive), NAME=log:START:STOP:COUNT
+    /// or NAME=v1,v2,...; NAME is a physical flag without its dashes (rpm, load-lb, radius-in,
+    /// thickness-in, width-in, modulus-psi, density-lb-s2-in4, foundation-lb-in3). Several
+    /// --grid make the product (the last varies fastest).
+    #[arg(long = "grid", value_name = "NAME=SPEC", value_parser = parse_grid)]
+    pub grids: Vec<Grid>,
+    /// Output: .jsonl / .ndjson (JSON Lines) or .csv. An existing output of the same sweep is
+    /// resumed: its cases are skipped.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Run only the I-th of N parts (the cases with index mod N = I - 1).
+    #[arg(long, value_name = "I/N", default_value = "1/1", value_parser = parse_shard)]
+    pub shard: Shard,
+    /// Base model file (TOML or JSON, every unit stated); default: the paper's model.
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Base spin speed, rpm (overrides the model file; default 400).
+    #[arg(long, allow_negative_numbers = true)]
+    pub rpm: Option<f64>,
+    /// Base point load, lb, outward positive (default -1).
+    #[arg(long, allow_negative_numbers = true)]
+    pub load_lb: Option<f64>,
+    /// Base band radius a0, in.
+    #[arg(long, allow_negative_numbers = true)]
+    pub radius_in: Option<f64>,
+    /// Base band thickness h, in.
+    #[arg(long, allow_negative_numbers = true)]
+    pub thickness_in: Option<f64>,
+    /// Base band width b, in.
+    #[arg(long, allow_negative_numbers = true)]
+    pub width_in: Option<f64>,
+    /// Base extension modulus E, psi.
+    #[arg(long, allow_negative_numbers = true)]
+    pub modulus_psi: Option<f64>,
+    /// Base band density rho, lb s^2/in^4.
+    #[arg(long, allow_negative_numbers = true)]
+    pub density_lb_s2_in4: Option<f64>,
+    /// Base foundation modulus k, lb/in^3.
+    #[arg(long, allow_negative_numbers = true)]
+    pub foundation_lb_in3: Option<f64>,
+    /// Collocation methods: solve the complete ring on the half ring [0, pi].
+    #[arg(long)]
+    pub half_ring: bool,
+    /// Collocation methods: tolerance, relative to the load's deflection (1e-14 <= T < 1).
+    #[arg(long, default_value_t = 1e-10)]
+    pub tol: f64,
+    /// Collocation methods: Gauss points per subinterval (1..=7).
+    #[arg(long, default_value_t = 7)]
+    pub k: usize,
+    /// Worker threads (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Record each case's wall time (`solve_seconds`); off by default, so that reruns, shards
+    /// and merges give byte-identical files.
+    #[arg(long)]
+    pub timing: bool,
+    /// Never draw the progress bar (it is drawn only when stderr is a terminal).
+    #[arg(long)]
+    pub no_progress: bool,
+}
+
+/// Arguments of `ringstiff merge`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct MergeArgs {
+    /// The merged output (same format as the inputs); written atomically.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// The shard outputs to join.
+    #[arg(required = true, value_name = "SHARD")]
+    pub inputs: Vec<PathBuf>,
+}
+
+/// Why `sweep` or `merge` failed.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SweepCommandError {
+    /// The model file was rejected.
+    #[error(transparent)]
+    ModelFile(#[from] ModelFileError),
+    /// A parameter is both a fixed flag and a grid.
+    #[error("--{name} and --grid {name}=...: give one of them")]
+    FlagAndGrid {
+        /// The parameter's name.
+        name: &'static str,
+    },
+    /// The cases could not be built.
+    #[error(transparent)]
+    Cases(#[from] CaseError),
+    /// Running, resuming or merging failed.
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+}
+
+fn parse_grid(s: &str) -> Result<Grid, String> {
+    s.parse()
+        .map_err(|e: crate::sweep::GridError| e.to_string())
+}
+
+fn parse_shard(s: &str) -> Result<Shard, String> {
+    s.parse()
+        .map_err(|e: crate::sweep::ShardError| e.to_string())
+}
+
+impl SweepArgs {
+    fn fixed(&self) -> [(SweepParameter, Option<f64>); 8] {
+        [
+            (SweepParameter::Rpm, self.rpm),
+            (SweepParameter::LoadLb, self.load_lb),
+            (SweepParameter::RadiusIn, self.radius_in),
+            (SweepParameter::ThicknessIn, self.thickness_in),
+            (SweepParameter::WidthIn, self.width_in),
+            (SweepParameter::ModulusPsi, self.modulus_psi),
+            (SweepParameter::DensityLbS2In4, self.density_lb_s2_in4),
+            (SweepParameter::FoundationLbIn3, self.foundation_lb_in3),
+        ]
+    }
+
+    /// The base inputs: the model file (or the paper's model), then the flags.
+    ///
+    /// # Errors
+    /// The model file's error, a flag that is also a grid, or a bad flag value.
+    pub fn base(&self) -> Result<Inputs, CliError> {
+        let (speed, load) = (
+            Speed::from_rpm(400.0).expect("valid"),
+            Load::from_lb(-1.0).expect("valid"),
+        );
+        let model = match &self.model {
+            Some(path) => {
+                let file = ModelFile::read(path).map_err(SweepCommandError::from)?;
+                file.model_or(speed, load)
+                    .map_err(|e| CliError::model(e, true))?
+            }
+            None => Model::new(Ring::dodge1965(), speed, load),
+        };
+        let mut inputs = Inputs::from_model(&model);
+        for (parameter, value) in self.fixed() {
+            if let Some(v) = value {
+                if self.grids.iter().any(|g| g.parameter == parameter) {
+                    return Err(SweepCommandError::FlagAndGrid {
+                        name: parameter.name(),
+                    }
+                    .into());
+                }
+                inputs.set(parameter, v);
+            }
+        }
+        inputs.model().map_err(|e| CliError::Model {
+            flag: flag_for(e.parameter(), true),
+            source: e,
+        })?;
+        Ok(inputs)
+    }
+}
+
+/// `ringstiff sweep`.
+///
+/// # Errors
+/// [`CliError`] for bad input (before any output is opened), or a failed run.
+pub fn run(a: &SweepArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let base = a.base()?;
+    let all = cases(&base, &a.grids).map_err(SweepCommandError::from)?;
+    let options = RouteOptions {
+        half_ring: a.half_ring,
+        tol: a.tol,
+        k: a.k,
+        ..RouteOptions::default()
+    };
+    let job = SweepJob {
+        cases: &all,
+        method: a.method.name(),
+        shard: a.shard,
+        output: &a.out,
+        settings: RunSettings {
+            threads: a.threads,
+            progress: !a.no_progress && std::io::stderr().is_terminal(),
+        },
+    };
+    let (method, timing) = (a.method, a.timing);
+    let solve = |_: &mut (), case: &crate::sweep::Case| {
+        let mut record = solve_case(method, &options, case);
+        if !timing {
+            record.solve_seconds = None;
+        }
+        record
+    };
+    let s = sweep_to_file(&job, || (), solve).map_err(SweepCommandError::from)?;
+    writeln!(
+        out,
+        "sweep {} by {}: {} cases in shard {} ({} already in the output{}), {} solved ({} refused) \
+         in {:.3} s -> {}",
+        a.grids
+            .iter()
+            .map(|g| format!("{}[{}]", g.parameter, g.values.len()))
+            .collect::<Vec<_>>()
+            .join(" x "),
+        a.method.name(),
+        s.shard_cases,
+        a.shard,
+        s.resumed,
+        if s.cut_partial_line {
+            "; a cut-off last line was removed"
+        } else {
+            ""
+        },
+        s.solved,
+        s.failed,
+        s.seconds,
+        a.out.display()
+    )?;
+    Ok(())
+}
+
+/// `ringstiff merge`.
+///
+/// # Errors
+/// [`CliError`] for unreadable, foreign or conflicting inputs.
+pub fn run_merge(a: &MergeArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let s = merge(&a.inputs, &a.out).map_err(SweepCommandError::from)?;
+    writeln!(
+        out,
+        "merged {} files: {} cases ({} duplicates, {} cut-off last lines left out) -> {}",
+        a.inputs.len(),
+        s.records,
+        s.duplicates,
+        s.partial_lines,
+        a.out.display()
+    )?;
+    Ok(())
+}
+
+impl From<SweepCommandError> for CliError {
+    fn from(e: SweepCommandError) -> Self {
+        CliError::Sweep(Box::new(e))
+    }
+}
