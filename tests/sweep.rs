@@ -346,7 +346,7 @@ fn a_foreign_or_damaged_output_is_refused_and_left_alone() {
     assert!(matches!(e, SweepError::UnknownFormat { .. }), "{e:?}");
     assert!(!txt.exists(), "no output file for a refused sweep");
     // Merging a JSON Lines shard into a CSV.
-    let e = merge(&[out.clone()], &dir.path().join("m.csv")).unwrap_err();
+    let e = merge(std::slice::from_ref(&out), &dir.path().join("m.csv")).unwrap_err();
     assert!(matches!(e, SweepError::MixedFormats { .. }), "{e:?}");
 }
 

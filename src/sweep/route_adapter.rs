@@ -38,8 +38,11 @@ pub fn solve_case(method: Method, options: &RouteOptions, case: &Case) -> Record
     let a0_in = case.inputs.radius_in;
     let deflection = a0_in * (result.z[0] - result.z_particular);
     let load = case.inputs.load_lb;
-    let c = Coefficients::new(&groups);
-    let (mode, relative) = nearest_resonance(&c);
+    // The collocation routes report the nearest mode already; the others get it here.
+    let (mode, relative) = match &result.diagnostics.collocation {
+        Some(d) => (d.nearest_mode, d.relative_modal_stiffness),
+        None => nearest_resonance(&Coefficients::new(&groups)),
+    };
     record.regime = Some(result.regime.name().to_string());
     record.load_point_deflection_in = Some(deflection);
     record.dynamic_stiffness_lb_per_in =
