@@ -36,9 +36,12 @@ fn throughput(c: &mut Criterion) {
         };
         group.bench_with_input(BenchmarkId::new("threads", threads), &threads, |b, _| {
             b.iter(|| {
-                let records = collect_sweep(&all, &settings, || (), |_, case| {
-                    solve_case(Method::CollocRing, &options, case)
-                })
+                let records = collect_sweep(
+                    &all,
+                    &settings,
+                    || (),
+                    |_, case| solve_case(Method::CollocRing, &options, case),
+                )
                 .unwrap();
                 black_box(records)
             })
