@@ -118,8 +118,16 @@ fn progress_bar(len: usize, show: bool) -> ProgressBar {
     }
     let bar = ProgressBar::new(len as u64);
     let style = ProgressStyle::with_template(
-        "{elapsed_precise} [{wide_bar}] {pos}/{len} cases, {per_sec}, eta {eta}",
+        "{elapsed_precise} [{wide_bar}] {pos}/{len} cases, {rate} cases/s, eta {eta}",
     )
+    .map(|s| {
+        s.with_key(
+            "rate",
+            |state: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+                let _ = write!(w, "{:.0}", state.per_sec());
+            },
+        )
+    })
     .unwrap_or_else(|_| ProgressStyle::default_bar());
     bar.set_style(style);
     bar
