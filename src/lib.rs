@@ -29,5 +29,8 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod figures;
 pub mod methods;
 pub mod output;
+pub mod report_html;
+pub mod sweep;

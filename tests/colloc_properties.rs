@@ -405,9 +405,12 @@ proptest! {
     /// series (the closed form refuses there), and Eq. 15 and the Dodge closure refuse.
     #[test]
     fn past_critical((alpha2, kbar, pstar) in ring(), over in 0.01f64..1.0) {
+        // Past the critical speed but well below the membrane speed `wbar^2 = 1` (a stiff
+        // foundation puts the critical speed itself near it).
+        let wc = Groups::new(alpha2, 0.0, kbar, pstar).expect("valid ring").critical_wbar2();
+        prop_assume!(matches!(wc, Ok(w) if w * (1.0 + over) < 0.45));
         let g = at_fraction(alpha2, kbar, pstar, 1.0 + over);
         let c = Coefficients::new(&g);
-        prop_assume!(g.wbar2() < 0.45);
         // A safe relative distance from every D(n) = 0.
         prop_assume!(resonance_distance(&c) > 0.02);
         let series = RingSeries::with_relative_tolerance(&c, 1e-15);

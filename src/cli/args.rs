@@ -6,7 +6,7 @@ use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use formulations::{CollocationOptions, Geometry};
 
 /// Parses a method name (`eq15`, `ring-closed`, ...), listing the possible values in `--help`.
-fn method_parser() -> impl TypedValueParser<Value = Method> {
+pub(crate) fn method_parser() -> impl TypedValueParser<Value = Method> {
     PossibleValuesParser::new(Method::ALL.map(Method::name)).try_map(|s| s.parse::<Method>())
 }
 
@@ -32,6 +32,11 @@ pub enum Command {
     /// Every route side by side on the paper's model: deflection, stiffness, closure gap,
     /// agreement and time.
     Compare(CompareArgs),
+    /// Sweep model parameters over grids by one method, into JSON Lines or CSV (sharded,
+    /// resumable).
+    Sweep(Box<crate::cli::sweep::SweepArgs>),
+    /// Join the outputs of sweep shards into one file ordered by case.
+    Merge(crate::cli::sweep::MergeArgs),
 }
 
 /// A named physical model.

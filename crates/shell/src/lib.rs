@@ -24,6 +24,7 @@
 //! - [`Groups`]: `alpha^2`, `wbar^2`, `kbar`, `P*`, validated.
 //! - [`Coefficients`]: `A1..A5`, `H1..H4`, `z_p`, `mu^2`, the modal stiffness `D(n)`, the
 //!   discriminant and [`Regime`] of the cubic, and the tangential [`Coefficients::closure_gap`].
+//! - [`model_file::ModelFile`]: a model read from TOML or JSON with every unit stated.
 //! - [`ModelError`]: every rejected input, with the [`Parameter`], its value and the constraint.
 //! - [`Method`]: the user-facing ways of solving the ring (every error names one), and
 //!   [`Response`]: the interface every answer implements (`z`, `psi`, derivatives of `z`, the
@@ -66,6 +67,7 @@ mod error;
 mod groups;
 mod measure;
 mod method;
+pub mod model_file;
 pub mod reference;
 mod regime;
 mod response;
