@@ -103,6 +103,40 @@ pub enum ModelError {
         /// The value of `wbar^2`.
         wbar2: f64,
     },
+    /// The band is not thin: `h >= a0`. The thin-ring model (Dodge 1965, Eq. 1; docs/MATH.md
+    /// section 1) needs `h` much smaller than `a0`.
+    #[error(
+        "thickness h = {thickness} {unit} is not below radius a0 = {radius} {unit} (h/a0 = \
+         {ratio:e}): must be h < a0; the thin-ring model needs h much smaller than a0"
+    )]
+    NotThin {
+        /// Thickness, as given.
+        thickness: f64,
+        /// Radius, as given.
+        radius: f64,
+        /// Their unit as given.
+        unit: &'static str,
+        /// `h / a0`.
+        ratio: f64,
+    },
+    /// A non-zero input is so small that its dimensionless group underflows to zero (e.g.
+    /// `Omega = 1e-300 rpm` gives `wbar^2 = 0`): the model would silently treat it as zero.
+    #[error(
+        "{parameter} = {value:e} {unit}: too small: {group} underflows to 0 (give 0 for {zero} \
+         or a value whose {group} is a normal number)"
+    )]
+    Underflow {
+        /// Which input.
+        parameter: Parameter,
+        /// The value given.
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+        /// The group that underflowed.
+        group: Parameter,
+        /// What zero means for this input ("rest", "no load").
+        zero: &'static str,
+    },
     /// The discriminant of the cubic stays negative for every `0 < wbar^2 < 1`: the ring has
     /// no critical speed below its membrane wave speed.
     #[error(
@@ -123,7 +157,9 @@ impl ModelError {
         match self {
             ModelError::NonFinite { parameter, .. }
             | ModelError::NotPositive { parameter, .. }
-            | ModelError::Negative { parameter, .. } => *parameter,
+            | ModelError::Negative { parameter, .. }
+            | ModelError::Underflow { parameter, .. } => *parameter,
+            ModelError::NotThin { .. } => Parameter::Thickness,
             ModelError::MembraneSpeed { .. } | ModelError::NoCriticalSpeed { .. } => {
                 Parameter::Wbar2
             }

@@ -53,14 +53,22 @@ impl Ring {
         density_kg_m3: f64,
         foundation_n_m3: f64,
     ) -> Result<Self, ModelError> {
-        Ok(Self {
+        let ring = Self {
             radius_m: positive(Parameter::Radius, radius_m, "m")?,
             thickness_m: positive(Parameter::Thickness, thickness_m, "m")?,
             width_m: positive(Parameter::Width, width_m, "m")?,
             modulus_pa: positive(Parameter::Modulus, modulus_pa, "Pa")?,
             density_kg_m3: positive(Parameter::Density, density_kg_m3, "kg/m^3")?,
             foundation_n_m3: positive(Parameter::Foundation, foundation_n_m3, "N/m^3")?,
-        })
+        };
+        thin(thickness_m, radius_m, "m")?;
+        Ok(ring)
+    }
+
+    /// `h / a0`, the thinness of the band. The thin-ring model needs it small;
+    /// [`THICK_RING_RATIO`] is where the project starts to warn.
+    pub fn thickness_ratio(&self) -> f64 {
+        self.thickness_m / self.radius_m
     }
 
     /// A ring from the paper's inch-pound-second values, validated in those units (so an error
@@ -75,6 +83,7 @@ impl Ring {
         let modulus = positive(Parameter::Modulus, p.modulus_psi, "psi")?;
         let density = positive(Parameter::Density, p.density_lb_s2_in4, "lb s^2/in^4")?;
         let foundation = positive(Parameter::Foundation, p.foundation_lb_in3, "lb/in^3")?;
+        thin(thickness, radius, "in")?;
         Self::new(
             radius * M_PER_IN,
             thickness * M_PER_IN,
@@ -183,6 +192,25 @@ impl Ring {
             / (self.width_m * self.modulus_pa * self.thickness_m.powi(3))
     }
 }
+
+/// Checks `h < a0` in the unit given.
+fn thin(thickness: f64, radius: f64, unit: &'static str) -> Result<(), ModelError> {
+    if thickness < radius {
+        Ok(())
+    } else {
+        Err(ModelError::NotThin {
+            thickness,
+            radius,
+            unit,
+            ratio: thickness / radius,
+        })
+    }
+}
+
+/// `h / a0` above which a ring is called thick (a warning, not an error): the thin-ring
+/// theory behind Eq. 5 neglects terms of relative order `h/a0` (shear and the through-thickness
+/// variation of the hoop strain), so beyond 0.1 its error is no longer a few percent.
+pub const THICK_RING_RATIO: f64 = 0.1;
 
 /// A spin speed `Omega >= 0` (the steady state depends on `Omega^2` only).
 #[derive(Debug, Clone, Copy, PartialEq, PartialOrd, Serialize)]
@@ -298,16 +326,47 @@ impl Model {
     ///
     /// # Errors
     /// [`ModelError::MembraneSpeed`] if `wbar^2 >= 1`.
+    ///
+    /// A non-zero speed or load whose group underflows to zero is refused
+    /// ([`ModelError::Underflow`]) rather than silently solved at rest or unloaded.
+    ///
+    /// ```
+    /// use shell::{Load, Model, ModelError, Ring, Speed};
+    /// let m = Model::new(Ring::dodge1965(), Speed::from_rpm(1e-300)?, Load::from_lb(-1.0)?);
+    /// let e = m.groups().unwrap_err();
+    /// assert!(matches!(e, ModelError::Underflow { .. }));
+    /// assert!(e.to_string().starts_with("speed Omega = 1e-300 rpm: too small"), "{e}");
+    /// # Ok::<(), shell::ModelError>(())
+    /// ```
     pub fn groups(&self) -> Result<Groups, ModelError> {
         let r = &self.ring;
         let a = r.radius_m;
         let h = r.thickness_m;
         let omega = self.speed.rad_per_s;
-        Groups::new(
+        let g = Groups::new(
             h * h / (12.0 * a * a),
             omega * omega * a * a * r.density_kg_m3 / r.modulus_pa,
             r.foundation_n_m3 * a * a / (r.modulus_pa * h),
             r.pstar_per_newton() * self.load.newtons,
-        )
+        )?;
+        if omega > 0.0 && g.wbar2() < f64::MIN_POSITIVE {
+            return Err(ModelError::Underflow {
+                parameter: Parameter::Speed,
+                value: crate::units::tidy(self.speed.rpm()),
+                unit: "rpm",
+                group: Parameter::Wbar2,
+                zero: "rest",
+            });
+        }
+        if self.load.newtons != 0.0 && g.pstar().abs() < f64::MIN_POSITIVE {
+            return Err(ModelError::Underflow {
+                parameter: Parameter::Load,
+                value: crate::units::tidy(self.load.lb()),
+                unit: "lb",
+                group: Parameter::Pstar,
+                zero: "no load",
+            });
+        }
+        Ok(g)
     }
 }

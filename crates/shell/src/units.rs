@@ -17,3 +17,20 @@ pub const KG_M3_PER_LB_S2_IN4: f64 = N_PER_LBF / (M_PER_IN * M_PER_IN * M_PER_IN
 pub const N_M_PER_LB_IN: f64 = N_PER_LBF / M_PER_IN;
 /// rad/s per rpm.
 pub const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// `x` rounded to 12 significant digits: the value to print after a unit conversion, so that
+/// a user's `3100` rpm, stored in rad/s, prints as `3100` and not `3099.9999999999995` (the
+/// conversions lose at most a few ulps, far below the 12th digit).
+///
+/// ```
+/// use shell::units::{tidy, RAD_S_PER_RPM};
+/// assert_eq!(tidy(3100.0 * RAD_S_PER_RPM / RAD_S_PER_RPM), 3100.0);
+/// assert_eq!(format!("{}", tidy(5.999999999999999)), "6");
+/// assert_eq!(tidy(0.07499101196143443), 0.0749910119614);
+/// ```
+pub fn tidy(x: f64) -> f64 {
+    if !x.is_finite() || x == 0.0 {
+        return x;
+    }
+    format!("{x:.11e}").parse().unwrap_or(x)
+}

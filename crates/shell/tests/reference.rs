@@ -45,3 +45,18 @@ fn malformed_files_are_typed_errors() {
     let e = load_dense_cases(&p).unwrap_err();
     assert!(matches!(e, ReferenceError::Model { .. }), "{e}");
 }
+
+#[test]
+fn a_ring_as_thick_as_its_radius_is_refused_in_the_unit_given() {
+    use shell::{InchPound, ModelError, Ring};
+    let mut p = Ring::dodge1965().inch_pound();
+    p.thickness_in = 10.0;
+    let e = Ring::from_inch_pound(&p).unwrap_err();
+    assert!(matches!(e, ModelError::NotThin { unit: "in", .. }), "{e}");
+    assert!(e.to_string().starts_with("thickness h = 10 in is not below radius a0 = 3.875 in"), "{e}");
+    let e = Ring::new(0.1, 0.1, 0.02, 1e9, 1000.0, 1e6).unwrap_err();
+    assert!(matches!(e, ModelError::NotThin { unit: "m", .. }), "{e}");
+    p.thickness_in = 0.5; // h/a0 = 0.13: accepted (the CLI warns)
+    let r = Ring::from_inch_pound(&InchPound { ..p }).unwrap();
+    assert!(r.thickness_ratio() > shell::THICK_RING_RATIO);
+}
