@@ -7,6 +7,9 @@
 //! closed forms (`analytic`) and the collocation formulations (`formulations`), which never see
 //! each other.
 //!
+//! - [`api`]: the model as a library, the facade the command line calls: [`api::stiffness`]
+//!   for every method and `auto`, [`api::auto_method`], [`api::resonance_speeds`],
+//!   [`api::analyse`]; [`warnings`]: the warnings every answer carries.
 //! - [`methods::run_method`] solves the ring by any method at a set of angles and returns a
 //!   [`methods::MethodResult`] (z, psi, the load-point value, roots where the method used them,
 //!   closure gap, diagnostics).
@@ -28,9 +31,11 @@
 
 #![warn(missing_docs)]
 
+pub mod api;
 pub mod cli;
 pub mod figures;
 pub mod methods;
 pub mod output;
 pub mod report_html;
 pub mod sweep;
+pub mod warnings;

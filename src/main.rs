@@ -15,14 +15,35 @@ fn main() -> ExitCode {
                 print!("{e}");
                 return ExitCode::SUCCESS;
             }
-            // clap's structured error, rendered by a clap formatter on one line.
-            eprint!("{}", e.apply::<OneLine>());
+            // clap's structured error, rendered by a clap formatter on one line (as a JSON
+            // object when --json was asked for).
+            let line = e.apply::<OneLine>().to_string();
+            if std::env::args().any(|a| a == "--json") {
+                let text = line.trim_end().trim_start_matches("error: ");
+                let v = serde_json::json!({
+                    "schema": ringstiff::output::report::SCHEMA,
+                    "error": text,
+                });
+                eprintln!("{v}");
+            } else {
+                eprint!("{line}");
+            }
             return ExitCode::from(2);
         }
     };
+    let json = cli.wants_json();
     let mut stdout = std::io::stdout().lock();
     match run(cli, &mut stdout).map_err(anyhow::Error::from) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if json => {
+            // The same text as without --json, as one JSON object.
+            let v = serde_json::json!({
+                "schema": ringstiff::output::report::SCHEMA,
+                "error": e.to_string(),
+            });
+            eprintln!("{v}");
+            ExitCode::FAILURE
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::FAILURE

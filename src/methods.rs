@@ -70,6 +70,48 @@ pub enum Solved {
     RingSeries(RingSeries),
     /// A collocation solution (boxed: it is much larger than the closed forms).
     Collocation(Box<RingSolution>),
+    /// A collocation method at zero load: the unit-load solution scaled by linearity
+    /// ([`ZeroLoad`]).
+    ZeroLoad(Box<ZeroLoad>),
+}
+
+/// The answer at `P* = 0` of a collocation method, from its unit-load (`P* = 1`) solution by
+/// linearity: `z = z_p + P* (z_1 - z_p)`, `psi = P* psi_1`, every derivative and the closure
+/// gap scaled by `P*` (here 0). A direct solve at zero load cannot work: `z = z_p` and
+/// `psi = 0` leave only rounding for the error estimate to control, so no absolute tolerance is
+/// met (`formulations::absolute_scale`).
+#[derive(Debug, Clone)]
+pub struct ZeroLoad {
+    /// The unit-load solution.
+    pub unit: RingSolution,
+    /// The coefficients at zero load.
+    pub coefficients: Coefficients,
+}
+
+impl Response for ZeroLoad {
+    fn method(&self) -> Method {
+        self.unit.method()
+    }
+    fn coefficients(&self) -> &Coefficients {
+        &self.coefficients
+    }
+    fn z(&self, _theta: f64) -> f64 {
+        self.coefficients.z_particular()
+    }
+    fn psi(&self, _theta: f64) -> f64 {
+        0.0
+    }
+    fn integral_of_z(&self) -> f64 {
+        2.0 * PI * self.coefficients.z_particular()
+    }
+    fn closure_gap(&self) -> f64 {
+        0.0
+    }
+    fn z_derivative_on(&self, theta: f64, order: usize, side: shell::LoadSide) -> Option<f64> {
+        self.unit
+            .z_derivative_on(theta, order, side)
+            .map(|_| if order == 0 { self.z(theta) } else { 0.0 })
+    }
 }
 
 impl Solved {
@@ -80,6 +122,7 @@ impl Solved {
             Solved::RingClosed(r) => r,
             Solved::RingSeries(r) => r,
             Solved::Collocation(r) => r.as_ref(),
+            Solved::ZeroLoad(r) => r.as_ref(),
         }
     }
 
@@ -92,6 +135,10 @@ impl Solved {
             Solved::RingClosed(r) => Some(r.roots().into()),
             Solved::RingSeries(_) => None,
             Solved::Collocation(s) => s
+                .modes()
+                .map(|m| RootsReport::from_modes(m.b1(), m.a2(), m.b2())),
+            Solved::ZeroLoad(s) => s
+                .unit
                 .modes()
                 .map(|m| RootsReport::from_modes(m.b1(), m.a2(), m.b2())),
         }
@@ -118,7 +165,15 @@ pub fn solve_method(
         )?),
         collocation => {
             let f = Formulation::of(collocation).ok_or(MethodError::NotCollocation { method })?;
-            Solved::Collocation(Box::new(formulations::solve(c, f, &options.collocation)?))
+            if c.pstar == 0.0 {
+                let unit = Coefficients { pstar: 1.0, ..*c };
+                Solved::ZeroLoad(Box::new(ZeroLoad {
+                    unit: formulations::solve(&unit, f, &options.collocation)?,
+                    coefficients: *c,
+                }))
+            } else {
+                Solved::Collocation(Box::new(formulations::solve(c, f, &options.collocation)?))
+            }
         }
     })
 }
@@ -312,6 +367,7 @@ pub fn evaluate(
             },
             collocation: match solved {
                 Solved::Collocation(s) => Some(s.diagnostics()),
+                Solved::ZeroLoad(s) => Some(s.unit.diagnostics()),
                 _ => None,
             },
         },

@@ -6,14 +6,17 @@
 //! against Eq. 15. The closed forms and the collocation routes are computed independently: the
 //! collocation routes find their own roots with an eigensolver.
 
+use crate::api::{analyse, Analysis, MethodChoice, Stiffness};
 use crate::cli::args::CompareArgs;
 use crate::cli::error::CliError;
-use crate::methods::{run_method, variants, Method, MethodResult};
-use crate::output::report::PhysicalReport;
-use crate::output::table::TextTable;
+use crate::methods::{variants, Method};
+use crate::output::report::{PhysicalReport, SCHEMA};
+use crate::output::table::{duration, TextTable};
+use crate::warnings::WarningReport;
 use formulations::Geometry;
 use serde::Serialize;
-use shell::{agreement, Load, Model, Ring, Speed};
+use shell::agreement;
+use shell::units::tidy;
 use std::f64::consts::PI;
 use std::io::Write;
 
@@ -30,8 +33,13 @@ pub struct CompareRow {
     pub error: Option<String>,
     /// Load-point deflection `a0 (z(0) - z_p)`, inches.
     pub deflection_in: Option<f64>,
-    /// Dynamic stiffness `P / (a0 (z(0) - z_p))`, lb/in.
+    /// The same in metres.
+    pub deflection_m: Option<f64>,
+    /// Dynamic stiffness `P / (a0 (z(0) - z_p))`, lb/in (at zero load, the load-independent
+    /// limit from a unit load).
     pub stiffness_lb_per_in: Option<f64>,
+    /// The same in N/m.
+    pub stiffness_n_per_m: Option<f64>,
     /// Tangential closure gap `a0 * integral(psi')`, inches.
     pub closure_gap_in: Option<f64>,
     /// `max |z - z_ring| / max |z_ring|` over the angles, against the complete ring's closed
@@ -49,6 +57,14 @@ pub struct CompareRow {
 /// The whole comparison.
 #[derive(Debug, Clone, Serialize)]
 pub struct CompareReport {
+    /// The JSON version ([`SCHEMA`]).
+    pub schema: u32,
+    /// The model's label (`dodge1965`, `dodge1965 (modified: rpm)`, a file's name).
+    pub model: String,
+    /// The model's warnings (from the complete ring's exact answer).
+    pub warnings: Vec<WarningReport>,
+    /// `true` at zero load: the stiffness columns are the load-independent limit.
+    pub zero_load_limit: bool,
     /// Speed, rpm.
     pub rpm: f64,
     /// Load, lb (outward positive).
@@ -70,42 +86,41 @@ pub struct CompareReport {
 /// # Errors
 /// [`CliError`] for bad input or a failing route (at rest the Eq. 6 routes fail, by design).
 pub fn compare(a: &CompareArgs) -> Result<CompareReport, CliError> {
-    let ring = Ring::dodge1965();
-    let speed = Speed::from_rpm(a.rpm).map_err(|e| CliError::model(e, true))?;
-    let load = Load::from_lb(a.load_lb).map_err(|e| CliError::model(e, true))?;
-    let groups = Model::new(ring, speed, load)
-        .groups()
-        .map_err(|e| CliError::model(e, true))?;
-    let model = Model::new(ring, speed, load);
+    let base = a.method_options()?;
+    let (model, label) = a.model.model()?;
+    let groups = model.groups().map_err(|e| a.model.blame(e))?;
     let thetas: Vec<f64> = (0..257)
         .map(|i| -PI + 2.0 * PI * i as f64 / 256.0)
         .collect();
-    let base = a.method_options();
-    let run = |method: Method, geometry: Geometry| -> Result<MethodResult, CliError> {
+    let run = |choice: MethodChoice, geometry: Geometry| -> Result<Analysis, CliError> {
         let mut opts = base;
         opts.collocation.geometry = geometry;
-        run_method(method, &groups, &thetas, &opts, a.repeat)
-            .map(|(_, r)| r)
-            .map_err(|source| CliError::Method { method, source })
+        analyse(&groups, choice, &thetas, &opts, a.repeat).map_err(|source| CliError::Method {
+            method: choice.resolve(&groups),
+            source,
+        })
     };
-    let ring_reference = run(Method::RingClosed, Geometry::TwoRegion)
-        .or_else(|_| run(Method::RingSeries, Geometry::TwoRegion))?;
-    let eq15 = run(Method::Eq15, Geometry::TwoRegion).ok();
+    let ring_reference = run(MethodChoice::Auto, Geometry::TwoRegion)?;
+    let eq15 = run(Method::Eq15.into(), Geometry::TwoRegion).ok();
     let mut rows = Vec::new();
     for (method, geometry) in variants() {
         let half_ring = geometry == Geometry::HalfRing;
-        let row = match run(method, geometry) {
-            Ok(r) => {
-                let p = PhysicalReport::new("dodge1965", &model, &r);
+        let row = match run(method.into(), geometry) {
+            Ok(an) => {
+                let r = &an.result;
+                let p = PhysicalReport::new("dodge1965", &model, r);
+                let s = Stiffness::from_analysis(&model, &an).ok();
                 CompareRow {
                     method: method.name(),
                     half_ring,
                     error: None,
                     deflection_in: Some(p.load_point_deflection_in),
-                    stiffness_lb_per_in: p.dynamic_stiffness_lb_per_in,
+                    deflection_m: Some(p.load_point_deflection_m),
+                    stiffness_lb_per_in: s.as_ref().map(|s| s.lb_per_in),
+                    stiffness_n_per_m: s.as_ref().map(|s| s.n_per_m),
                     closure_gap_in: Some(p.closure_gap_in),
-                    vs_ring: Some(agreement(&r.z, &ring_reference.z)),
-                    vs_eq15: eq15.as_ref().map(|e| agreement(&r.z, &e.z)),
+                    vs_ring: Some(agreement(&r.z, &ring_reference.result.z)),
+                    vs_eq15: eq15.as_ref().map(|e| agreement(&r.z, &e.result.z)),
                     intervals: r
                         .diagnostics
                         .collocation
@@ -119,7 +134,9 @@ pub fn compare(a: &CompareArgs) -> Result<CompareReport, CliError> {
                 half_ring,
                 error: Some(e.to_string()),
                 deflection_in: None,
+                deflection_m: None,
                 stiffness_lb_per_in: None,
+                stiffness_n_per_m: None,
                 closure_gap_in: None,
                 vs_ring: None,
                 vs_eq15: None,
@@ -130,11 +147,19 @@ pub fn compare(a: &CompareArgs) -> Result<CompareReport, CliError> {
         rows.push(row);
     }
     Ok(CompareReport {
-        rpm: a.rpm,
-        load_lb: a.load_lb,
+        schema: SCHEMA,
+        model: label.to_string(),
+        warnings: ring_reference
+            .warnings
+            .iter()
+            .map(WarningReport::from)
+            .collect(),
+        zero_load_limit: ring_reference.zero_load_limit,
+        rpm: tidy(model.speed.rpm()),
+        load_lb: tidy(model.load.lb()),
         angles: thetas.len(),
-        tol: a.tol,
-        k: a.k,
+        tol: base.collocation.tol,
+        k: base.collocation.k,
         repeats: a.repeat,
         rows,
     })
@@ -146,6 +171,9 @@ pub fn compare(a: &CompareArgs) -> Result<CompareReport, CliError> {
 /// As [`compare`], or a failed write.
 pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let report = compare(a)?;
+    for w in &report.warnings {
+        eprintln!("warning: {}", w.message);
+    }
     if a.json {
         writeln!(out, "{}", serde_json::to_string_pretty(&report)?)?;
         return Ok(());
@@ -158,7 +186,7 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
         "vs ring",
         "vs eq15",
         "mesh",
-        "solve + z, psi at 257 angles [us]",
+        "solve + z, psi at 257 angles",
     ]);
     let cell = |v: Option<f64>, f: &dyn Fn(f64) -> String| v.map_or("-".to_string(), f);
     let mut refused = Vec::new();
@@ -184,13 +212,14 @@ pub fn run(a: &CompareArgs, out: &mut dyn Write) -> Result<(), CliError> {
             cell(r.vs_ring, &|v| format!("{v:.1e}")),
             cell(r.vs_eq15, &|v| format!("{v:.1e}")),
             r.intervals.map_or("-".to_string(), |n| n.to_string()),
-            cell(r.median_us, &|v| format!("{v:.1}")),
+            cell(r.median_us, &|v| duration(v * 1e-6)),
         ]);
     }
     writeln!(
         out,
-        "dodge1965 at {} rpm, load {} lb; {} angles on [-pi, pi]; collocation tol {:e}, k = {}; median of {} runs\n",
-        report.rpm, report.load_lb, report.angles, report.tol, report.k, report.repeats
+        "{} at {} rpm, load {} lb; {} angles on [-pi, pi]; collocation tol {:e}, k = {}; median of {} runs{}\n",
+        report.model, report.rpm, report.load_lb, report.angles, report.tol, report.k, report.repeats,
+        if report.zero_load_limit { "\n(zero load: P/w is the load-independent limit, from a unit load)" } else { "" }
     )
     ?;
     write!(out, "{}", t.render())?;

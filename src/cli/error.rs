@@ -29,6 +29,36 @@ pub enum CliError {
         /// Why.
         source: MethodError,
     },
+    /// The model file was rejected.
+    #[error(transparent)]
+    ModelFile(Box<shell::model_file::ModelFileError>),
+    /// A solver option is out of range (`--tol`, `--k`, `--max-intervals`).
+    #[error("{flag}: {source}")]
+    Option {
+        /// The flag.
+        flag: &'static str,
+        /// Why.
+        source: formulations::FormulationError,
+    },
+    /// A flag the chosen method does not use.
+    #[error(
+        "{flag}: {method} does not use it (only the collocation methods take --half-ring, \
+         --tol, --k and --max-intervals); drop it, or choose a collocation method"
+    )]
+    IgnoredFlag {
+        /// The flag.
+        flag: &'static str,
+        /// The method (or `auto`).
+        method: String,
+    },
+    /// A flag this command cannot honour.
+    #[error("{flag}: {reason}")]
+    NotApplicable {
+        /// The flag.
+        flag: &'static str,
+        /// Why.
+        reason: &'static str,
+    },
     /// Output failed.
     #[error("writing output: {0}")]
     Io(#[from] std::io::Error),

@@ -1,16 +1,19 @@
 //! The command line: arguments, the `solve`, `table1`, `compare`, `sweep` and `merge` jobs, and
 //! their errors.
 
+pub mod angles;
 pub mod args;
 pub mod clap_error;
 pub mod compare;
 pub mod error;
+pub mod model_args;
 pub mod solve;
 pub mod sweep;
 pub mod table1;
 
 pub use args::{Cli, Command, CompareArgs, Preset, SolveArgs, Table1Args};
 pub use error::CliError;
+pub use model_args::{ModelArgs, ModelLabel};
 
 use std::io::Write;
 
@@ -20,11 +23,20 @@ use std::io::Write;
 /// [`CliError`] for bad input (naming the flag, the value and why) or a failed write.
 pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
     match cli.command {
-        None => solve::run(&SolveArgs::defaults(), out),
+        None => default_job(cli.model, out),
         Some(Command::Solve(a)) => solve::run(&a, out),
         Some(Command::Table1(a)) => table1::run(&a, out),
         Some(Command::Compare(a)) => compare::run(&a, out),
         Some(Command::Sweep(a)) => sweep::run(&a, out),
         Some(Command::Merge(a)) => sweep::run_merge(&a, out),
     }
+}
+
+/// The job of a bare `ringstiff [MODEL FLAGS]`: today `solve` on that model (auto method,
+/// default angles). To make another job the default, change this one line.
+///
+/// # Errors
+/// As the job.
+pub fn default_job(model: ModelArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    solve::run(&SolveArgs::with_model(model), out)
 }

@@ -1,12 +1,16 @@
-//! `ringstiff solve`: build the input, run the method (repeatedly), print a table or JSON.
+//! `ringstiff solve`: build the input, run the method through the facade ([`crate::api`]),
+//! print a table or JSON, and the warnings on stderr.
 
-use crate::cli::args::SolveArgs;
+use crate::api::{analyse, Analysis, MethodChoice, Stiffness};
+use crate::cli::angles::AngleList;
+use crate::cli::args::{ModelLabel, SolveArgs};
 use crate::cli::error::CliError;
-use crate::methods::{run_method, MethodError};
-use crate::output::report::{GroupsReport, PhysicalReport, SolveReport};
-use crate::output::table::{sci, TextTable};
+use crate::methods::MethodError;
+use crate::output::report::{GroupsReport, PhysicalReport, SolveReport, SCHEMA};
+use crate::output::table::{duration, sci, TextTable};
+use crate::warnings::{Warning, WarningReport};
 use formulations::Geometry;
-use shell::{Coefficients, Groups, InchPound, Load, Model, Ring, Speed};
+use shell::{reduce_angle, Coefficients, Groups, Model};
 use std::f64::consts::PI;
 use std::io::Write;
 
@@ -22,10 +26,10 @@ pub const DEFAULT_THETA: [f64; 7] = [
 ];
 
 /// The input as given: a physical model or bare groups.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub enum Input {
-    /// A preset with overrides.
-    Physical(Model),
+    /// A model (file or preset, with overrides) and its label.
+    Physical(Model, ModelLabel),
     /// The four dimensionless groups.
     Groups(Groups),
 }
@@ -38,34 +42,28 @@ impl Input {
     pub fn from_args(a: &SolveArgs) -> Result<Self, CliError> {
         if a.uses_groups() {
             let get = |v: Option<f64>| v.unwrap_or(f64::NAN);
-            let g = Groups::new(get(a.alpha2), get(a.wbar2), get(a.kbar), get(a.pstar))
+            let g = &a.groups;
+            let g = Groups::new(get(g.alpha2), get(g.wbar2), get(g.kbar), get(g.pstar))
                 .map_err(|e| CliError::model(e, false))?;
             return Ok(Input::Groups(g));
         }
-        let p = Ring::dodge1965().inch_pound();
-        let ip = InchPound {
-            radius_in: a.radius_in.unwrap_or(p.radius_in),
-            thickness_in: a.thickness_in.unwrap_or(p.thickness_in),
-            width_in: a.width_in.unwrap_or(p.width_in),
-            modulus_psi: a.modulus_psi.unwrap_or(p.modulus_psi),
-            density_lb_s2_in4: a.density_lb_s2_in4.unwrap_or(p.density_lb_s2_in4),
-            foundation_lb_in3: a.foundation_lb_in3.unwrap_or(p.foundation_lb_in3),
-        };
-        let phys = |e| CliError::model(e, true);
-        let ring = Ring::from_inch_pound(&ip).map_err(phys)?;
-        let speed = Speed::from_rpm(a.rpm.unwrap_or(400.0)).map_err(phys)?;
-        let load = Load::from_lb(a.load_lb.unwrap_or(-1.0)).map_err(phys)?;
-        let model = Model::new(ring, speed, load);
-        model.groups().map_err(phys)?;
-        Ok(Input::Physical(model))
+        let (model, label) = a.model.model()?;
+        Ok(Input::Physical(model, label))
     }
 
     /// The dimensionless groups.
     pub fn groups(&self) -> Groups {
         match self {
             Input::Groups(g) => *g,
-            Input::Physical(m) => m.groups().expect("validated in from_args"),
+            Input::Physical(m, _) => m.groups().expect("validated in from_args"),
         }
+    }
+}
+
+/// Prints warnings on stderr, one `warning: ...` line each.
+pub fn print_warnings(warnings: &[Warning]) {
+    for w in warnings {
+        eprintln!("warning: {w}");
     }
 }
 
@@ -75,54 +73,88 @@ impl Input {
 /// [`CliError`] for bad input or a failed write.
 pub fn run(a: &SolveArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let input = Input::from_args(a)?;
+    let options = a.collocation.method_options(a.method)?;
     let groups = input.groups();
-    let thetas = a.theta.clone().unwrap_or_else(|| DEFAULT_THETA.to_vec());
-    let (_, result) = run_method(a.method, &groups, &thetas, &a.method_options(), a.repeat)
-        .map_err(|source| match source {
+    let given = a.theta.as_ref().or(a.theta_deg.as_ref());
+    let thetas: Vec<f64> = match given {
+        Some(list) => list.radians.iter().map(|&t| reduce_angle(t)).collect(),
+        None => DEFAULT_THETA.to_vec(),
+    };
+    let analysis = analyse(&groups, a.method, &thetas, &options, a.repeat).map_err(
+        |source| match source {
             MethodError::Theta { .. } => CliError::Theta { source },
             source => CliError::Method {
-                method: a.method,
+                method: a.method.resolve(&groups),
                 source,
             },
-        })?;
+        },
+    )?;
     let physical = match &input {
-        Input::Physical(m) => Some(PhysicalReport::new("dodge1965", m, &result)),
+        Input::Physical(m, label) => {
+            let s = Stiffness::from_analysis(m, &analysis).ok();
+            Some(
+                PhysicalReport::new("dodge1965", m, &analysis.result)
+                    .with_stiffness(label.to_string(), s.as_ref()),
+            )
+        }
         Input::Groups(_) => None,
     };
     let report = SolveReport {
-        input: if physical.is_some() {
-            "preset"
-        } else {
-            "groups"
+        schema: SCHEMA,
+        input: match &input {
+            Input::Groups(_) => "groups",
+            Input::Physical(..) if a.model.model.is_some() => "file",
+            Input::Physical(..) => "preset",
         },
-        result: &result,
+        method_choice: a.method,
+        theta_given: given.map(|l| l.given.clone()),
+        warnings: analysis.warnings.iter().map(WarningReport::from).collect(),
+        result: &analysis.result,
         groups: GroupsReport::from(&groups),
         coefficients: Coefficients::new(&groups),
         physical,
     };
+    print_warnings(&analysis.warnings);
     if a.json {
         serde_json::to_writer(&mut *out, &report)?;
         writeln!(out)?;
     } else {
-        out.write_all(render(&report).as_bytes())?;
+        out.write_all(render(&report, &analysis, given).as_bytes())?;
     }
     Ok(())
 }
 
-/// The readable form of a solve report.
-pub fn render(r: &SolveReport<'_>) -> String {
+/// Why auto chose the method it did.
+fn auto_reason(a: &Analysis) -> &'static str {
+    match a.result.regime {
+        shell::Regime::Subcritical => "the closed form applies below the critical speed",
+        shell::Regime::Static => "the closed forms do not apply at rest; the series does",
+        _ => "the closed forms do not apply at or past the critical speed; the series does",
+    }
+}
+
+/// The readable form of a solve report; `given` are the angles as typed, if any.
+pub fn render(r: &SolveReport<'_>, analysis: &Analysis, given: Option<&AngleList>) -> String {
     let res = r.result;
     let g = &r.groups;
-    let mut s = format!(
-        "ringstiff solve --method {}: {}\n",
-        res.method.name(),
-        res.method.describe()
-    );
+    let mut s = match r.method_choice {
+        MethodChoice::Auto => format!(
+            "ringstiff solve --method auto: {} ({}; {})\n",
+            res.method.name(),
+            res.method.describe(),
+            auto_reason(analysis)
+        ),
+        _ => format!(
+            "ringstiff solve --method {}: {}\n",
+            res.method.name(),
+            res.method.describe()
+        ),
+    };
     if let Some(p) = &r.physical {
         let ip = &p.ring.inch_pound;
         s += &format!(
             "model: {} at {} rpm, load {} lb (outward positive)\n  a0 = {} in, h = {:.5} in, b = {} in, E = {} psi, rho = {} lb s^2/in^4, k = {} lb/in^3\n",
-            p.preset, p.rpm, p.load_lb, ip.radius_in, ip.thickness_in, ip.width_in,
+            p.model, p.rpm, p.load_lb, ip.radius_in, ip.thickness_in, ip.width_in,
             sci(ip.modulus_psi, 4), sci(ip.density_lb_s2_in4, 4), ip.foundation_lb_in3
         );
     }
@@ -135,7 +167,7 @@ pub fn render(r: &SolveReport<'_>) -> String {
     );
     s += &format!("regime: {}", res.regime);
     if let Some(c) = r.physical.as_ref().and_then(|p| p.critical_rpm) {
-        s += &format!(" (critical speed {c:.1} rpm)");
+        s += &format!(" (critical speed {c:.2} rpm)");
     }
     if let Some(q) = &res.roots {
         s += &format!(
@@ -167,6 +199,22 @@ pub fn render(r: &SolveReport<'_>) -> String {
         t.row(row);
     }
     s += &t.render();
+    if let Some(given) = given {
+        let reduced: Vec<String> = given
+            .given
+            .iter()
+            .zip(&given.radians)
+            .zip(&res.theta)
+            .filter(|((_, radians), used)| radians != used)
+            .map(|((typed, _), used)| format!("{typed} -> {used:.6}"))
+            .collect();
+        if !reduced.is_empty() {
+            s += &format!(
+                "angles as given -> as used (radians, reduced to [-pi, pi]): {}\n",
+                reduced.join(", ")
+            );
+        }
+    }
     s += &format!("\nz_p = A4/A2 = {}\n", sci(res.z_particular, 10));
     match &r.physical {
         Some(p) => {
@@ -178,8 +226,13 @@ pub fn render(r: &SolveReport<'_>) -> String {
             if let (Some(k), Some(kn)) =
                 (p.dynamic_stiffness_lb_per_in, p.dynamic_stiffness_n_per_m)
             {
+                let note = if p.zero_load_limit {
+                    " (zero load: the load-independent limit, from a unit load)"
+                } else {
+                    ""
+                };
                 s += &format!(
-                    "dynamic stiffness P / (a0 (z(0) - z_p)) = {k:.4} lb/in ({kn:.1} N/m)\n"
+                    "dynamic stiffness P / (a0 (z(0) - z_p)) = {k:.4} lb/in ({kn:.1} N/m){note}\n"
                 );
             }
             s += &format!(
@@ -200,7 +253,8 @@ pub fn render(r: &SolveReport<'_>) -> String {
     if let Some(c) = &d.collocation {
         s += &format!(
             "collocation ({}, k = {}, tol {}): {} subintervals, {} mesh passes, {} Newton steps, \
-             scaled error estimate {}, condition estimate {}\n",
+             condition estimate {}\n  scaled error estimate {} (the solver's error estimate \
+             divided by the tolerance, atol + rtol |z|: <= 1 means the tolerance is met)\n",
             if c.geometry == Geometry::HalfRing {
                 "half ring"
             } else {
@@ -211,14 +265,14 @@ pub fn render(r: &SolveReport<'_>) -> String {
             c.solver.intervals,
             c.solver.mesh_iterations,
             c.solver.newton_iterations,
+            sci(c.solver.condition_estimate, 2),
             sci(c.solver.scaled_error_estimate, 2),
-            sci(c.solver.condition_estimate, 2)
         );
     }
     s += &format!(
-        "solve time (median of {}): {:.2} us\n",
+        "solve time (median of {}): {}\n",
         d.repeats,
-        d.solve_seconds * 1e6
+        duration(d.solve_seconds)
     );
     s
 }

@@ -12,15 +12,14 @@
 //! and the grids vary it. Everything is validated before the output is opened.
 
 use crate::cli::args::method_parser;
-use crate::cli::error::{flag_for, CliError};
+use crate::cli::error::CliError;
+use crate::cli::model_args::ModelArgs;
 use crate::methods::{Method, MethodOptions};
 use crate::sweep::{
     cases, merge, solve_case, sweep_to_file, CaseError, Grid, Inputs, RunSettings, Shard,
     SweepError, SweepJob, SweepParameter,
 };
 use formulations::{CollocationOptions, Geometry};
-use shell::model_file::{ModelFile, ModelFileError};
-use shell::{Load, Model, Ring, Speed};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 
@@ -43,33 +42,10 @@ pub struct SweepArgs {
     /// Run only the I-th of N parts (the cases with index mod N = I - 1).
     #[arg(long, value_name = "I/N", default_value = "1/1", value_parser = parse_shard)]
     pub shard: Shard,
-    /// Base model file (TOML or JSON, every unit stated); default: the paper's model.
-    #[arg(long, value_name = "FILE")]
-    pub model: Option<PathBuf>,
-    /// Base spin speed, rpm (overrides the model file; default 400).
-    #[arg(long, allow_negative_numbers = true)]
-    pub rpm: Option<f64>,
-    /// Base point load, lb, outward positive (default -1).
-    #[arg(long, allow_negative_numbers = true)]
-    pub load_lb: Option<f64>,
-    /// Base band radius a0, in.
-    #[arg(long, allow_negative_numbers = true)]
-    pub radius_in: Option<f64>,
-    /// Base band thickness h, in.
-    #[arg(long, allow_negative_numbers = true)]
-    pub thickness_in: Option<f64>,
-    /// Base band width b, in.
-    #[arg(long, allow_negative_numbers = true)]
-    pub width_in: Option<f64>,
-    /// Base extension modulus E, psi.
-    #[arg(long, allow_negative_numbers = true)]
-    pub modulus_psi: Option<f64>,
-    /// Base band density rho, lb s^2/in^4.
-    #[arg(long, allow_negative_numbers = true)]
-    pub density_lb_s2_in4: Option<f64>,
-    /// Base foundation modulus k, lb/in^3.
-    #[arg(long, allow_negative_numbers = true)]
-    pub foundation_lb_in3: Option<f64>,
+    /// The base model: `--model FILE` or `--preset`, then the physical flags (a flag that is
+    /// also a grid is refused).
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// Collocation methods: solve the complete ring on the half ring [0, pi].
     #[arg(long)]
     pub half_ring: bool,
@@ -106,9 +82,6 @@ pub struct MergeArgs {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum SweepCommandError {
-    /// The model file was rejected.
-    #[error(transparent)]
-    ModelFile(#[from] ModelFileError),
     /// A parameter is both a fixed flag and a grid.
     #[error("--{name} and --grid {name}=...: give one of them")]
     FlagAndGrid {
@@ -134,38 +107,15 @@ fn parse_shard(s: &str) -> Result<Shard, String> {
 }
 
 impl SweepArgs {
-    fn fixed(&self) -> [(SweepParameter, Option<f64>); 8] {
-        [
-            (SweepParameter::Rpm, self.rpm),
-            (SweepParameter::LoadLb, self.load_lb),
-            (SweepParameter::RadiusIn, self.radius_in),
-            (SweepParameter::ThicknessIn, self.thickness_in),
-            (SweepParameter::WidthIn, self.width_in),
-            (SweepParameter::ModulusPsi, self.modulus_psi),
-            (SweepParameter::DensityLbS2In4, self.density_lb_s2_in4),
-            (SweepParameter::FoundationLbIn3, self.foundation_lb_in3),
-        ]
-    }
-
     /// The base inputs: the model file (or the paper's model), then the flags.
     ///
     /// # Errors
     /// The model file's error, a flag that is also a grid, or a bad flag value.
     pub fn base(&self) -> Result<Inputs, CliError> {
-        let (speed, load) = (
-            Speed::from_rpm(400.0).expect("valid"),
-            Load::from_lb(-1.0).expect("valid"),
-        );
-        let model = match &self.model {
-            Some(path) => {
-                let file = ModelFile::read(path).map_err(SweepCommandError::from)?;
-                file.model_or(speed, load)
-                    .map_err(|e| CliError::model(e, true))?
-            }
-            None => Model::new(Ring::dodge1965(), speed, load),
-        };
+        let (model, _) = self.model.base()?;
         let mut inputs = Inputs::from_model(&model);
-        for (parameter, value) in self.fixed() {
+        for (name, value) in self.model.overrides() {
+            let parameter = SweepParameter::from_name(name).expect("every model flag is sweepable");
             if let Some(v) = value {
                 if self.grids.iter().any(|g| g.parameter == parameter) {
                     return Err(SweepCommandError::FlagAndGrid {
@@ -176,10 +126,7 @@ impl SweepArgs {
                 inputs.set(parameter, v);
             }
         }
-        inputs.model().map_err(|e| CliError::Model {
-            flag: flag_for(e.parameter(), true),
-            source: e,
-        })?;
+        inputs.model().map_err(|e| self.model.blame(e))?;
         Ok(inputs)
     }
 }

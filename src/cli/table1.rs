@@ -2,11 +2,13 @@
 
 use crate::cli::args::Table1Args;
 use crate::cli::error::CliError;
+use crate::cli::model_args::ModelArgs;
 use crate::methods::{run_method, Method, MethodOptions};
 use crate::output::report::PhysicalReport;
 use crate::output::table::TextTable;
 use serde::Serialize;
-use shell::{Load, Model, Ring, Speed};
+use shell::units::tidy;
+use shell::{Load, Model, Speed};
 use std::io::Write;
 
 /// Dodge (1965), Table 1: point load (lb, outward positive) and measured deflection (in) at
@@ -42,6 +44,8 @@ pub struct Table1Row {
 /// The whole comparison.
 #[derive(Debug, Clone, Serialize)]
 pub struct Table1Report {
+    /// The model's label (`dodge1965`, or modified: the measurements are the paper's model's).
+    pub model: String,
     /// Speed, rpm.
     pub rpm: f64,
     /// What is compared.
@@ -56,39 +60,58 @@ pub struct Table1Report {
     pub ring_closed_in_per_lb: f64,
 }
 
-fn deflection(method: Method, load_lb: f64) -> Result<f64, CliError> {
-    let ring = Ring::dodge1965();
-    let speed = Speed::from_rpm(TABLE1_RPM).map_err(|e| CliError::model(e, true))?;
+fn deflection(base: &Model, method: Method, load_lb: f64) -> Result<f64, CliError> {
     let load = Load::from_lb(load_lb).map_err(|e| CliError::model(e, true))?;
-    let model = Model::new(ring, speed, load);
+    let model = Model { load, ..*base };
     let g = model.groups().map_err(|e| CliError::model(e, true))?;
     let (_, r) = run_method(method, &g, &[], &MethodOptions::DEFAULT, 1)
         .map_err(|source| CliError::Method { method, source })?;
     Ok(PhysicalReport::new("dodge1965", &model, &r).load_point_deflection_in)
 }
 
-/// Builds the comparison.
+/// Builds the comparison on the paper's model at 400 rpm.
 ///
 /// # Errors
 /// [`CliError::Method`] if a route fails (it does not for the paper's model).
 pub fn table1() -> Result<Table1Report, CliError> {
+    table1_on(&ModelArgs::default())
+}
+
+/// Builds the comparison on the model of `m` (the paper's at 400 rpm by default) at the
+/// table's loads.
+///
+/// # Errors
+/// [`CliError::NotApplicable`] for `--load-lb` (the loads are the table's), a rejected model,
+/// or a route that refuses it (Eq. 15 past the critical speed).
+pub fn table1_on(m: &ModelArgs) -> Result<Table1Report, CliError> {
+    if m.load_lb.is_some() {
+        return Err(CliError::NotApplicable {
+            flag: "--load-lb",
+            reason: "table1 runs at the table's loads (1 to 9 lb inward); use solve for another load",
+        });
+    }
+    let (mut base, label) = m.model()?;
+    if m.rpm.is_none() && m.model.is_none() {
+        base.speed = Speed::from_rpm(TABLE1_RPM).expect("valid");
+    }
     let mut rows = Vec::new();
     for (load_lb, measured_in) in TABLE1 {
         rows.push(Table1Row {
             load_lb,
             measured_in,
-            eq15_in: deflection(Method::Eq15, load_lb)?,
-            ring_closed_in: deflection(Method::RingClosed, load_lb)?,
+            eq15_in: deflection(&base, Method::Eq15, load_lb)?,
+            ring_closed_in: deflection(&base, Method::RingClosed, load_lb)?,
         });
     }
     let sxx: f64 = rows.iter().map(|r| r.load_lb * r.load_lb).sum();
     let sxy: f64 = rows.iter().map(|r| r.load_lb * r.measured_in).sum();
     Ok(Table1Report {
-        rpm: TABLE1_RPM,
+        model: label.to_string(),
+        rpm: tidy(base.speed.rpm()),
         quantity: "a0 (z(0) - z_p), in",
         measured_in_per_lb: sxy / sxx,
-        eq15_in_per_lb: -deflection(Method::Eq15, -1.0)?,
-        ring_closed_in_per_lb: -deflection(Method::RingClosed, -1.0)?,
+        eq15_in_per_lb: -deflection(&base, Method::Eq15, -1.0)?,
+        ring_closed_in_per_lb: -deflection(&base, Method::RingClosed, -1.0)?,
         rows,
     })
 }
@@ -98,7 +121,7 @@ pub fn table1() -> Result<Table1Report, CliError> {
 /// # Errors
 /// [`CliError`] if a route or a write fails.
 pub fn run(a: &Table1Args, out: &mut dyn Write) -> Result<(), CliError> {
-    let rep = table1()?;
+    let rep = table1_on(&a.model)?;
     if a.json {
         serde_json::to_writer(&mut *out, &rep)?;
         writeln!(out)?;
@@ -106,8 +129,13 @@ pub fn run(a: &Table1Args, out: &mut dyn Write) -> Result<(), CliError> {
     }
     writeln!(
         out,
-        "Dodge (1965) Table 1 at {} rpm: load-point deflection a0 (z(0) - z_p), inches",
-        rep.rpm
+        "Dodge (1965) Table 1 at {} rpm: load-point deflection a0 (z(0) - z_p), inches{}",
+        rep.rpm,
+        if rep.model == "dodge1965" {
+            String::new()
+        } else {
+            format!("; model {} (the measurements are the paper's model's)", rep.model)
+        }
     )?;
     let mut t = TextTable::new([
         "load [lb]",

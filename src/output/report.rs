@@ -1,8 +1,10 @@
 //! The JSON report of `ringstiff solve`, and the one physical report of the project.
 
+use crate::api::{MethodChoice, Stiffness};
 use crate::methods::MethodResult;
+use crate::warnings::WarningReport;
 use serde::Serialize;
-use shell::units::{M_PER_IN, N_M_PER_LB_IN};
+use shell::units::{tidy, M_PER_IN, N_M_PER_LB_IN};
 use shell::{Coefficients, Groups, InchPound, Model, Ring};
 
 /// The dimensionless groups used.
@@ -29,6 +31,10 @@ impl From<&Groups> for GroupsReport {
     }
 }
 
+/// The version of the JSON of `solve --json` and `compare --json` (the `schema` field):
+/// raised when a field changes meaning or goes away (adding a field keeps it).
+pub const SCHEMA: u32 = 1;
+
 /// The ring in both unit systems.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct RingReport {
@@ -44,6 +50,9 @@ pub struct RingReport {
 pub struct PhysicalReport {
     /// The preset started from.
     pub preset: &'static str,
+    /// The model's label: the preset's or file's name, and the flags that modified it
+    /// (`dodge1965 (modified: rpm, radius-in)`).
+    pub model: String,
     /// The ring.
     pub ring: RingReport,
     /// Speed, rpm.
@@ -63,10 +72,14 @@ pub struct PhysicalReport {
     pub load_point_deflection_in: f64,
     /// The same in metres.
     pub load_point_deflection_m: f64,
-    /// Dynamic stiffness `P / w(0)` with `w(0) = a0 (z(0) - z_p)`, lb/in (absent at zero load).
+    /// Dynamic stiffness `P / w(0)` with `w(0) = a0 (z(0) - z_p)`, lb/in; at zero load the
+    /// load-independent limit (from a unit load, [`PhysicalReport::zero_load_limit`]); absent
+    /// only if undefined.
     pub dynamic_stiffness_lb_per_in: Option<f64>,
     /// The same in N/m.
     pub dynamic_stiffness_n_per_m: Option<f64>,
+    /// `true` at zero load: the stiffness is the limit, computed from a unit load.
+    pub zero_load_limit: bool,
     /// `a0 * closure_gap`: how far the tangential displacement fails to close, inches.
     pub closure_gap_in: f64,
     /// The first critical speed of this ring (the smallest `wbar^2 > 0` where the discriminant
@@ -81,15 +94,24 @@ impl PhysicalReport {
         let a0_m = m.ring.radius_m();
         let defl_in = a0_in * r.load_point_deflection;
         let stiffness = (defl_in != 0.0 && m.load.lb() != 0.0).then(|| m.load.lb() / defl_in);
+        let ip = m.ring.inch_pound();
         PhysicalReport {
             preset,
+            model: preset.to_string(),
             ring: RingReport {
-                inch_pound: m.ring.inch_pound(),
+                inch_pound: InchPound {
+                    radius_in: tidy(ip.radius_in),
+                    thickness_in: tidy(ip.thickness_in),
+                    width_in: tidy(ip.width_in),
+                    modulus_psi: tidy(ip.modulus_psi),
+                    density_lb_s2_in4: tidy(ip.density_lb_s2_in4),
+                    foundation_lb_in3: tidy(ip.foundation_lb_in3),
+                },
                 si: m.ring,
             },
-            rpm: m.speed.rpm(),
+            rpm: tidy(m.speed.rpm()),
             rad_per_s: m.speed.rad_per_s(),
-            load_lb: m.load.lb(),
+            load_lb: tidy(m.load.lb()),
             load_n: m.load.newtons(),
             w_in: r.z.iter().map(|z| a0_in * z).collect(),
             w_m: r.z.iter().map(|z| a0_m * z).collect(),
@@ -97,17 +119,40 @@ impl PhysicalReport {
             load_point_deflection_m: defl_in * M_PER_IN,
             dynamic_stiffness_lb_per_in: stiffness,
             dynamic_stiffness_n_per_m: stiffness.map(|s| s * N_M_PER_LB_IN),
+            zero_load_limit: false,
             closure_gap_in: a0_in * r.closure_gap,
             critical_rpm: m.critical_speed().ok().map(|s| s.rpm()),
         }
     }
 }
 
+impl PhysicalReport {
+    /// The same report under the model label `label`, with the facade's stiffness `s` (the
+    /// zero-load limit included; `None`: undefined).
+    pub fn with_stiffness(mut self, label: String, s: Option<&Stiffness>) -> Self {
+        self.model = label;
+        self.dynamic_stiffness_lb_per_in = s.map(|s| s.lb_per_in);
+        self.dynamic_stiffness_n_per_m = s.map(|s| s.n_per_m);
+        self.zero_load_limit = s.is_some_and(|s| s.zero_load_limit);
+        self
+    }
+}
+
 /// Everything `ringstiff solve --json` prints.
 #[derive(Debug, Clone, Serialize)]
 pub struct SolveReport<'a> {
-    /// `"preset"` or `"groups"`.
+    /// [`SCHEMA`].
+    pub schema: u32,
+    /// `"preset"`, `"file"` or `"groups"`.
     pub input: &'static str,
+    /// The method asked for (`auto` or a method name); `method` is the one used.
+    pub method_choice: MethodChoice,
+    /// The angles as typed (`--theta` or `--theta-deg` entries), when given; `theta` holds
+    /// them in radians reduced to `[-pi, pi]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub theta_given: Option<Vec<String>>,
+    /// The warnings ([`crate::warnings`]), also printed on stderr.
+    pub warnings: Vec<WarningReport>,
     /// The method's answer (method, theta, z, psi, z_particular, z_load, roots, closure_gap,
     /// diagnostics, ...).
     #[serde(flatten)]

@@ -59,3 +59,33 @@ impl TextTable {
 pub fn sci(x: f64, digits: usize) -> String {
     format!("{:.*e}", digits.saturating_sub(1), x)
 }
+
+/// A duration in the unit that fits it: `850 ns`, `20.2 µs`, `3.45 ms`, `1.23 s`, with three
+/// significant digits.
+///
+/// ```
+/// use ringstiff::output::table::duration;
+/// assert_eq!(duration(2.02e-5), "20.2 µs");
+/// assert_eq!(duration(3.4567e-3), "3.46 ms");
+/// assert_eq!(duration(8.5e-7), "850 ns");
+/// assert_eq!(duration(12.0), "12.0 s");
+/// ```
+pub fn duration(seconds: f64) -> String {
+    let (v, unit) = if seconds < 1e-6 {
+        (seconds * 1e9, "ns")
+    } else if seconds < 1e-3 {
+        (seconds * 1e6, "µs")
+    } else if seconds < 1.0 {
+        (seconds * 1e3, "ms")
+    } else {
+        (seconds, "s")
+    };
+    let decimals = if v >= 100.0 {
+        0
+    } else if v >= 10.0 {
+        1
+    } else {
+        2
+    };
+    format!("{v:.decimals$} {unit}")
+}

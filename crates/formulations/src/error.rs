@@ -81,7 +81,24 @@ pub enum FormulationError {
         #[source]
         source: BvpError,
     },
-    /// Any other failure of the solver (mesh limit, options out of range, ...).
+    /// The solver refined the mesh up to its limit without meeting the tolerance.
+    #[error(
+        "{method}: the tolerance was not met within the mesh limit of {max_intervals} \
+         subintervals (the best mesh tried, {intervals} subintervals, had a scaled error \
+         estimate of {best_error:.3e}, where 1 means at tolerance); raise the limit with \
+         --max-intervals, or loosen --tol"
+    )]
+    MeshLimit {
+        /// The method that failed.
+        method: Method,
+        /// The limit in force.
+        max_intervals: usize,
+        /// Subintervals of the best mesh.
+        intervals: usize,
+        /// The best scaled error estimate reached.
+        best_error: f64,
+    },
+    /// Any other failure of the solver (Newton divergence, options out of range, ...).
     #[error("{method}: {source}")]
     Solver {
         /// The method that failed.
@@ -91,7 +108,7 @@ pub enum FormulationError {
         source: BvpError,
     },
     /// The requested tolerance is not finite and positive, or `k` is out of range.
-    #[error("{name} = {value}: must satisfy {constraint}")]
+    #[error("{name} = {}: {constraint}", shell::units::show(*value))]
     InvalidOption {
         /// The option's name.
         name: &'static str,

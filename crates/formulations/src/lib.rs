@@ -194,28 +194,28 @@ impl CollocationOptions {
             return Err(FormulationError::InvalidOption {
                 name: "tol",
                 value: self.tol,
-                constraint: "1e-14 <= tol < 1",
+                constraint: "must be >= 1e-14 and < 1",
             });
         }
         if !(1..=7).contains(&self.k) {
             return Err(FormulationError::InvalidOption {
                 name: "k",
                 value: self.k as f64,
-                constraint: "1 <= k <= 7",
+                constraint: "must be an integer from 1 to 7",
             });
         }
         if self.max_intervals < 2 {
             return Err(FormulationError::InvalidOption {
                 name: "max_intervals",
                 value: self.max_intervals as f64,
-                constraint: ">= 2",
+                constraint: "must be >= 2",
             });
         }
         Ok(())
     }
 
     /// The solver's options for `formulation` on coefficients `c`: `rtol = tol`,
-    /// `atol = tol * s` with `s = `[`deflection_scale`]`(c)`, controlling the error of the
+    /// `atol = tol * s` with `s = `[`absolute_scale`]`(c)`, controlling the error of the
     /// answers only: `z`, and on the coupled formulation also `psi` (like COLNEW's `ltol`); the
     /// higher derivatives are then as accurate as `z`'s accuracy requires.
     pub fn solver_options(&self, c: &Coefficients, formulation: Formulation) -> SolverOptions {
@@ -226,7 +226,7 @@ impl CollocationOptions {
         };
         SolverOptions {
             k: self.k,
-            atol: self.tol * deflection_scale(c).max(f64::MIN_POSITIVE),
+            atol: self.tol * absolute_scale(c),
             rtol: self.tol,
             max_intervals: self.max_intervals,
             ..SolverOptions::default()
@@ -252,6 +252,18 @@ pub fn deflection_scale(c: &Coefficients) -> f64 {
     } else {
         f64::MAX
     }
+}
+
+/// The scale of the absolute tolerance: [`deflection_scale`], floored at `eps` times the
+/// deflection scale of a unit load (so that a load below `eps`, whose answer is `z_p` to
+/// rounding, does not ask for an absolute tolerance below the rounding level). At exactly zero
+/// load no tolerance helps (`psi = 0` and `z = z_p` leave only rounding to control):
+/// `ringstiff::methods` solves a unit load there and scales the answer by linearity.
+pub fn absolute_scale(c: &Coefficients) -> f64 {
+    let unit = Coefficients { pstar: 1.0, ..*c };
+    deflection_scale(c)
+        .max(f64::EPSILON * deflection_scale(&unit))
+        .max(f64::MIN_POSITIVE)
 }
 
 /// The wavenumber `n <= 256` with the smallest `|D(n)|` (docs/MATH.md section 6) and `D(n) / A2`.
@@ -362,6 +374,21 @@ fn map_error(c: &Coefficients, method: Method, e: BvpError) -> FormulationError 
         }
         source @ (BvpError::MeshLimit { .. } | BvpError::NewtonDiverged { .. }) => {
             let (nearest_mode, relative_modal_stiffness) = nearest_resonance(c);
+            if relative_modal_stiffness.abs() >= RESONANCE_WINDOW {
+                if let BvpError::MeshLimit {
+                    max_intervals,
+                    intervals,
+                    best_error,
+                } = source
+                {
+                    return FormulationError::MeshLimit {
+                        method,
+                        max_intervals,
+                        intervals,
+                        best_error,
+                    };
+                }
+            }
             if relative_modal_stiffness.abs() < RESONANCE_WINDOW {
                 FormulationError::Resonance {
                     method,

@@ -76,8 +76,8 @@ impl Modes {
         });
         let eig = companion
             .eigenvalues()
-            .map_err(|e| FormulationError::Eigen {
-                reason: format!("{e:?}"),
+            .map_err(|_| FormulationError::Eigen {
+                reason: "the QR iteration did not converge".to_string(),
             })?;
         let mut roots: Vec<Complex64> = eig
             .into_iter()

@@ -65,7 +65,7 @@ impl fmt::Display for Parameter {
 #[non_exhaustive]
 pub enum ModelError {
     /// The value is NaN or infinite.
-    #[error("{parameter} = {value} {unit}: must be finite")]
+    #[error("{parameter} = {}{}{unit}: must be finite", crate::units::show(*value), if unit.is_empty() { "" } else { " " })]
     NonFinite {
         /// Which input.
         parameter: Parameter,
@@ -75,7 +75,7 @@ pub enum ModelError {
         unit: &'static str,
     },
     /// The value must be strictly positive.
-    #[error("{parameter} = {value} {unit}: must be > 0")]
+    #[error("{parameter} = {}{}{unit}: must be > 0", crate::units::show(*value), if unit.is_empty() { "" } else { " " })]
     NotPositive {
         /// Which input.
         parameter: Parameter,
@@ -85,7 +85,7 @@ pub enum ModelError {
         unit: &'static str,
     },
     /// The value must not be negative.
-    #[error("{parameter} = {value} {unit}: must be >= 0")]
+    #[error("{parameter} = {}{}{unit}: must be >= 0", crate::units::show(*value), if unit.is_empty() { "" } else { " " })]
     Negative {
         /// Which input.
         parameter: Parameter,
@@ -106,8 +106,9 @@ pub enum ModelError {
     /// The band is not thin: `h >= a0`. The thin-ring model (Dodge 1965, Eq. 1; docs/MATH.md
     /// section 1) needs `h` much smaller than `a0`.
     #[error(
-        "thickness h = {thickness} {unit} is not below radius a0 = {radius} {unit} (h/a0 = \
-         {ratio:e}): must be h < a0; the thin-ring model needs h much smaller than a0"
+        "thickness h = {} {unit} is not below radius a0 = {} {unit} (h/a0 = {}): must be \
+         h < a0; the thin-ring model needs h much smaller than a0",
+        crate::units::show(*thickness), crate::units::show(*radius), crate::units::show(*ratio)
     )]
     NotThin {
         /// Thickness, as given.
@@ -122,8 +123,9 @@ pub enum ModelError {
     /// A non-zero input is so small that its dimensionless group underflows to zero (e.g.
     /// `Omega = 1e-300 rpm` gives `wbar^2 = 0`): the model would silently treat it as zero.
     #[error(
-        "{parameter} = {value:e} {unit}: too small: {group} underflows to 0 (give 0 for {zero} \
-         or a value whose {group} is a normal number)"
+        "{parameter} = {} {unit}: too small: {group} underflows to 0 (give 0 for {zero} \
+         or a value whose {group} is a normal number)",
+        crate::units::show(*value)
     )]
     Underflow {
         /// Which input.

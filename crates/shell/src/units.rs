@@ -34,3 +34,25 @@ pub fn tidy(x: f64) -> f64 {
     }
     format!("{x:.11e}").parse().unwrap_or(x)
 }
+
+/// A number for a message: plain (`3.875`, `400`, `0.001`) between `1e-4` and `1e15`, and in
+/// scientific notation (`1e-300`, `2.5e20`) outside, each with the shortest digits that round
+/// trip after [`tidy`].
+///
+/// ```
+/// use shell::units::show;
+/// assert_eq!(show(-1e-10), "-1e-10");
+/// assert_eq!(show(1e-300), "1e-300");
+/// assert_eq!(show(3.875), "3.875");
+/// assert_eq!(show(8.0), "8");
+/// assert_eq!(show(f64::NAN), "NaN");
+/// ```
+pub fn show(x: f64) -> String {
+    let t = tidy(x);
+    let a = t.abs();
+    if t == 0.0 || !t.is_finite() || (1e-4..1e15).contains(&a) {
+        format!("{t}")
+    } else {
+        format!("{t:e}")
+    }
+}

@@ -1,0 +1,228 @@
+//! # The model as a library: the facade the command line calls
+//!
+//! One call for each thing the command line does in one flag, each returning the physical
+//! answer with its units and the same numbers `ringstiff solve` prints (the CLI calls exactly
+//! these functions):
+//!
+//! - [`stiffness`] (and [`stiffness_with`] for options): the dynamic stiffness `P / w(0)` in
+//!   lb/in and N/m, the load-point deflection `w(0) = a0 (z(0) - z_p)` in inches and metres, the
+//!   method used, the regime and the [`Warning`]s, for every method and for
+//!   [`MethodChoice::Auto`];
+//! - [`auto_method`]: the exact method for the regime;
+//! - [`shell::Model::critical_speed`]: the first critical speed;
+//! - [`resonance_speeds`]: the speeds below a given one at which `D(n) = 0`;
+//! - [`analyse`]: the whole answer at a set of angles (what `solve` prints), with the method
+//!   used, the compliance and the warnings.
+//!
+//! **Zero load.** The model is linear in the load, so `P / w(0)` does not depend on `P`; at
+//! `P = 0` the stiffness reported is that load-independent limit, computed from a unit load
+//! (`P* = 1`), and the deflection is 0. [`Stiffness::zero_load_limit`] says so.
+//!
+//! ## Example
+//! ```
+//! use ringstiff::api::{resonance_speeds, stiffness, MethodChoice};
+//! use shell::{Load, Method, Model, Ring, Speed};
+//!
+//! let model = Model::new(Ring::dodge1965(), Speed::from_rpm(400.0)?, Load::from_lb(-1.0)?);
+//! let k = stiffness(&model, MethodChoice::Auto)?;
+//! assert_eq!(k.method, Method::RingClosed); // the closed form applies below critical
+//! assert!((k.lb_per_in - 51.5901).abs() < 1e-4, "{}", k.lb_per_in);
+//! assert!((k.load_point_deflection_in + 0.019384).abs() < 1e-6);
+//! assert!(k.warnings.is_empty());
+//!
+//! // every method, the same model
+//! let series = stiffness(&model, Method::RingSeries)?;
+//! assert!((series.lb_per_in - k.lb_per_in).abs() < 1e-9 * k.lb_per_in);
+//!
+//! // the critical speed, and no resonance below it
+//! let critical = model.critical_speed()?;
+//! assert!((critical.rpm() - 3031.46).abs() < 0.01);
+//! assert!(resonance_speeds(&model.ring, critical).is_empty());
+//!
+//! // at rest, auto picks the series
+//! let rest = Model { speed: Speed::ZERO, ..model };
+//! assert_eq!(stiffness(&rest, MethodChoice::Auto)?.method, Method::RingSeries);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod choice;
+
+pub use crate::warnings::Warning;
+pub use choice::{auto_method, MethodChoice};
+pub use shell::resonance_speeds;
+
+use crate::methods::{run_method, MethodError, MethodOptions, MethodResult};
+use serde::Serialize;
+use shell::units::{M_PER_IN, N_M_PER_LB_IN, N_PER_LBF};
+use shell::{Groups, Method, Model, ModelError, Regime};
+
+/// Why the facade could not give an answer.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ApiError {
+    /// The model was rejected.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The method refused the input or failed.
+    #[error(transparent)]
+    Method(#[from] MethodError),
+    /// The load-point deflection of a unit load is zero or not finite: `P / w(0)` is
+    /// undefined.
+    #[error("{method}: the load-point deflection per unit load is {compliance:e}: the dynamic stiffness is undefined")]
+    StiffnessUndefined {
+        /// The method.
+        method: Method,
+        /// `d(z(0) - z_p)/dP*`.
+        compliance: f64,
+    },
+}
+
+/// A solve at a set of angles: the method used, its result, the compliance and the warnings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analysis {
+    /// What was asked for.
+    pub choice: MethodChoice,
+    /// The method used (the choice resolved for the regime).
+    pub method: Method,
+    /// The method's answer.
+    pub result: MethodResult,
+    /// `d(z(0) - z_p)/dP*`: the load-point deflection per unit `P*` (from the answer itself,
+    /// or at `P* = 0` from a second solve at `P* = 1`).
+    pub compliance: f64,
+    /// `true` if the compliance came from the unit-load solve (`P* = 0`).
+    pub zero_load_limit: bool,
+    /// The warnings ([`crate::warnings::check`]).
+    pub warnings: Vec<Warning>,
+}
+
+/// Solves the groups `g` by `choice` at the angles `thetas` (radians from the load), repeating
+/// the solve `repeats` times for the median time, and adds the compliance and the warnings.
+///
+/// # Errors
+/// As [`run_method`]; at `P* = 0`, also those of the unit-load solve.
+pub fn analyse(
+    g: &Groups,
+    choice: impl Into<MethodChoice>,
+    thetas: &[f64],
+    options: &MethodOptions,
+    repeats: u32,
+) -> Result<Analysis, MethodError> {
+    let choice = choice.into();
+    let method = choice.resolve(g);
+    let (_, result) = run_method(method, g, thetas, options, repeats)?;
+    let (compliance, zero_load_limit) = if g.pstar() != 0.0 {
+        (result.load_point_deflection / g.pstar(), false)
+    } else {
+        let unit = g.with_pstar(1.0).map_err(|_| MethodError::NonFinite {
+            method,
+            quantity: "the unit load",
+        })?;
+        let (_, r) = run_method(method, &unit, &[], options, 1)?;
+        (r.load_point_deflection, true)
+    };
+    let warnings = crate::warnings::check(g, result.load_point_deflection, compliance);
+    Ok(Analysis {
+        choice,
+        method,
+        result,
+        compliance,
+        zero_load_limit,
+        warnings,
+    })
+}
+
+/// The dynamic stiffness of a model and what goes with it, in both unit systems.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stiffness {
+    /// `P / w(0)`, lb/in, with `w(0) = a0 (z(0) - z_p)` (the load-independent limit at zero
+    /// load).
+    pub lb_per_in: f64,
+    /// The same in N/m.
+    pub n_per_m: f64,
+    /// The load-point deflection `w(0) = a0 (z(0) - z_p)`, inches (outward positive).
+    pub load_point_deflection_in: f64,
+    /// The same in metres.
+    pub load_point_deflection_m: f64,
+    /// The method used.
+    pub method: Method,
+    /// `true` if the method was chosen by [`MethodChoice::Auto`].
+    pub chosen_automatically: bool,
+    /// The regime (by the speed against the first critical speed).
+    pub regime: Regime,
+    /// `true` at zero load: the stiffness is the limit, from a unit-load solve.
+    pub zero_load_limit: bool,
+    /// The warnings.
+    pub warnings: Vec<Warning>,
+}
+
+impl Stiffness {
+    /// The stiffness of `model` from its [`Analysis`].
+    ///
+    /// # Errors
+    /// [`ApiError::StiffnessUndefined`] if the compliance is zero or not finite.
+    pub fn from_analysis(model: &Model, a: &Analysis) -> Result<Self, ApiError> {
+        let a0_in = model.ring.radius_m() / M_PER_IN;
+        let pstar_per_lb = model.ring.pstar_per_newton() * N_PER_LBF;
+        // P / w(0) = P_lb / (a0 * compliance * P*) = 1 / (a0 * compliance * P*/P_lb)
+        let lb_per_in = 1.0 / (a0_in * a.compliance * pstar_per_lb);
+        if !(lb_per_in.is_finite() && a.compliance != 0.0) {
+            return Err(ApiError::StiffnessUndefined {
+                method: a.method,
+                compliance: a.compliance,
+            });
+        }
+        let defl_in = a0_in * a.result.load_point_deflection;
+        Ok(Self {
+            lb_per_in,
+            n_per_m: lb_per_in * N_M_PER_LB_IN,
+            load_point_deflection_in: defl_in,
+            load_point_deflection_m: defl_in * M_PER_IN,
+            method: a.method,
+            chosen_automatically: a.choice == MethodChoice::Auto,
+            regime: a.result.regime,
+            zero_load_limit: a.zero_load_limit,
+            warnings: a.warnings.clone(),
+        })
+    }
+}
+
+/// The dynamic stiffness of `model` by `method` (a [`Method`] or [`MethodChoice::Auto`]) with
+/// the default options ([`MethodOptions::DEFAULT`]).
+///
+/// ```
+/// use ringstiff::api::{stiffness, MethodChoice, Warning};
+/// use shell::{Load, Method, Model, Ring, Speed};
+/// // zero load: the load-independent limit, the same as at 1 lb
+/// let m = Model::new(Ring::dodge1965(), Speed::from_rpm(400.0)?, Load::from_lb(0.0)?);
+/// let k0 = stiffness(&m, Method::RingClosed)?;
+/// let k1 = stiffness(&Model { load: Load::from_lb(-1.0)?, ..m }, Method::RingClosed)?;
+/// assert!(k0.zero_load_limit && k0.load_point_deflection_in == 0.0);
+/// assert!((k0.lb_per_in - k1.lb_per_in).abs() < 1e-9 * k1.lb_per_in);
+/// // past the critical speed: negative, with a warning saying what it means
+/// let fast = Model { speed: Speed::from_rpm(3500.0)?, ..m };
+/// let k = stiffness(&fast, MethodChoice::Auto)?;
+/// assert_eq!(k.method, Method::RingSeries);
+/// assert!(k.lb_per_in < 0.0);
+/// assert!(k.warnings.iter().any(|w| matches!(w, Warning::NegativeStiffness { .. })));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// [`ApiError`]: a rejected model, a method that refuses the regime, an undefined stiffness.
+pub fn stiffness(model: &Model, method: impl Into<MethodChoice>) -> Result<Stiffness, ApiError> {
+    stiffness_with(model, method, &MethodOptions::DEFAULT)
+}
+
+/// [`stiffness`] with explicit method options.
+///
+/// # Errors
+/// As [`stiffness`].
+pub fn stiffness_with(
+    model: &Model,
+    method: impl Into<MethodChoice>,
+    options: &MethodOptions,
+) -> Result<Stiffness, ApiError> {
+    let g = model.groups()?;
+    let a = analyse(&g, method, &[], options, 1)?;
+    Stiffness::from_analysis(model, &a)
+}
