@@ -49,6 +49,19 @@ pub enum Warning {
     },
 }
 
+impl Warning {
+    /// The kind, as in the JSON (`large-deflection`, `negative-stiffness`, `near-resonance`,
+    /// `thick-ring`).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Warning::LargeDeflection { .. } => "large-deflection",
+            Warning::NegativeStiffness { .. } => "negative-stiffness",
+            Warning::NearResonance { .. } => "near-resonance",
+            Warning::ThickRing { .. } => "thick-ring",
+        }
+    }
+}
+
 impl fmt::Display for Warning {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
