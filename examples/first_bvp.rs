@@ -36,6 +36,9 @@ fn main() -> Result<(), bvp::BvpError> {
         d.intervals, d.scaled_error_estimate
     );
     println!("max |u - sin x| at 1000 off-mesh points: {worst:.2e}");
-    assert!(worst < 1e-9, "the solution must meet the tolerance off the mesh");
+    assert!(
+        worst < 1e-9,
+        "the solution must meet the tolerance off the mesh"
+    );
     Ok(())
 }

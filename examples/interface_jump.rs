@@ -19,8 +19,10 @@ fn exact(x: f64) -> f64 {
 }
 
 fn main() -> Result<(), bvp::BvpError> {
-    let system = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = -1.0)
-        .linear();
+    let system = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = -1.0
+    })
+    .linear();
     let (left_end, right_start) = (Endpoint::end(0), Endpoint::start(1));
     let conditions = LinearConditions::new()
         // u(0) = 0, u(2) = 0
@@ -28,12 +30,18 @@ fn main() -> Result<(), bvp::BvpError> {
         .row(vec![Term::new(Endpoint::end(1), 0, 0, 1.0)], 0.0)
         // continuity: u(1+) - u(1-) = 0
         .row(
-            vec![Term::new(right_start, 0, 0, 1.0), Term::new(left_end, 0, 0, -1.0)],
+            vec![
+                Term::new(right_start, 0, 0, 1.0),
+                Term::new(left_end, 0, 0, -1.0),
+            ],
             0.0,
         )
         // the jump: u'(1+) - u'(1-) = -F
         .row(
-            vec![Term::new(right_start, 0, 1, 1.0), Term::new(left_end, 0, 1, -1.0)],
+            vec![
+                Term::new(right_start, 0, 1, 1.0),
+                Term::new(left_end, 0, 1, -1.0),
+            ],
             -F,
         );
     let problem = Problem::new(system, conditions, Domain::new(vec![0.0, 1.0, 2.0])?)?;
@@ -47,7 +55,11 @@ fn main() -> Result<(), bvp::BvpError> {
     let jump = solution.value_in_region(1, 1.0, 0, 1)? - solution.value_in_region(0, 1.0, 0, 1)?;
     println!("u'' = -1 on [0, 2], point load F = {F} at x = 1");
     println!("jump of u' at the interface: {jump:.12} (exact {:.12})", -F);
-    println!("u(1) = {:.12} (exact {:.12})", solution.value(1.0, 0, 0)?, exact(1.0));
+    println!(
+        "u(1) = {:.12} (exact {:.12})",
+        solution.value(1.0, 0, 0)?,
+        exact(1.0)
+    );
     println!("max |u - exact| at 998 off-mesh points: {worst:.2e}");
     assert!((jump + F).abs() < 1e-10 && worst < 1e-10);
     Ok(())

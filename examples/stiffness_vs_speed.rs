@@ -14,7 +14,10 @@ use shell::{Load, Model, Ring, Speed};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let ring = Ring::dodge1965();
     let critical = ring.critical_speed()?;
-    println!("dodge1965, 1 lb inward; first critical speed {:.2} rpm", critical.rpm());
+    println!(
+        "dodge1965, 1 lb inward; first critical speed {:.2} rpm",
+        critical.rpm()
+    );
     let resonances = resonance_speeds(&ring, Speed::from_rpm(4000.0)?);
     for (n, speed) in &resonances {
         println!("  modal resonance D({n}) = 0 at {:.2} rpm", speed.rpm());

@@ -108,9 +108,13 @@ impl Response for ZeroLoad {
         0.0
     }
     fn z_derivative_on(&self, theta: f64, order: usize, side: shell::LoadSide) -> Option<f64> {
-        self.unit
-            .z_derivative_on(theta, order, side)
-            .map(|_| if order == 0 { self.z(theta) } else { 0.0 })
+        self.unit.z_derivative_on(theta, order, side).map(|_| {
+            if order == 0 {
+                self.z(theta)
+            } else {
+                0.0
+            }
+        })
     }
 }
 

@@ -32,7 +32,12 @@ pub const MAX_REPEAT: u32 = 10_000;
 /// With no subcommand, runs the default job on the model the model flags give
 /// (`ringstiff --rpm 1000`).
 #[derive(Debug, Parser)]
-#[command(name = "ringstiff", version, about, args_conflicts_with_subcommands = true)]
+#[command(
+    name = "ringstiff",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
 pub struct Cli {
     /// What to run; with none, the default job (today `solve`) on the model flags.
     #[command(subcommand)]
@@ -163,7 +168,11 @@ impl CollocationArgs {
         let o = CollocationOptions {
             tol: self.tol.unwrap_or(COLLOCATION.tol),
             k: int(self.k, COLLOCATION.k, "k")?,
-            max_intervals: int(self.max_intervals, COLLOCATION.max_intervals, "max_intervals")?,
+            max_intervals: int(
+                self.max_intervals,
+                COLLOCATION.max_intervals,
+                "max_intervals",
+            )?,
             geometry: if self.half_ring {
                 Geometry::HalfRing
             } else {

@@ -193,10 +193,12 @@ impl ModelArgs {
         match &self.model {
             Some(path) => {
                 let file = ModelFile::read(path).map_err(|e| CliError::ModelFile(Box::new(e)))?;
-                let model = file.model_or(speed, load).map_err(|source| CliError::Model {
-                    flag: "--model",
-                    source,
-                })?;
+                let model = file
+                    .model_or(speed, load)
+                    .map_err(|source| CliError::Model {
+                        flag: "--model",
+                        source,
+                    })?;
                 let name = file
                     .name
                     .clone()

@@ -80,15 +80,14 @@ pub fn run(a: &SolveArgs, out: &mut dyn Write) -> Result<(), CliError> {
         Some(list) => list.radians.iter().map(|&t| reduce_angle(t)).collect(),
         None => DEFAULT_THETA.to_vec(),
     };
-    let analysis = analyse(&groups, a.method, &thetas, &options, a.repeat).map_err(
-        |source| match source {
+    let analysis =
+        analyse(&groups, a.method, &thetas, &options, a.repeat).map_err(|source| match source {
             MethodError::Theta { .. } => CliError::Theta { source },
             source => CliError::Method {
                 method: a.method.resolve(&groups),
                 source,
             },
-        },
-    )?;
+        })?;
     let physical = match &input {
         Input::Physical(m, label) => {
             let s = Stiffness::from_analysis(m, &analysis).ok();

@@ -87,7 +87,8 @@ pub fn table1_on(m: &ModelArgs) -> Result<Table1Report, CliError> {
     if m.load_lb.is_some() {
         return Err(CliError::NotApplicable {
             flag: "--load-lb",
-            reason: "table1 runs at the table's loads (1 to 9 lb inward); use solve for another load",
+            reason:
+                "table1 runs at the table's loads (1 to 9 lb inward); use solve for another load",
         });
     }
     let (mut base, label) = m.model()?;
@@ -134,7 +135,10 @@ pub fn run(a: &Table1Args, out: &mut dyn Write) -> Result<(), CliError> {
         if rep.model == "dodge1965" {
             String::new()
         } else {
-            format!("; model {} (the measurements are the paper's model's)", rep.model)
+            format!(
+                "; model {} (the measurements are the paper's model's)",
+                rep.model
+            )
         }
     )?;
     let mut t = TextTable::new([

@@ -82,12 +82,7 @@ pub enum FormulationError {
         source: BvpError,
     },
     /// The solver refined the mesh up to its limit without meeting the tolerance.
-    #[error(
-        "{method}: the tolerance was not met within the mesh limit of {max_intervals} \
-         subintervals (the best mesh tried, {intervals} subintervals, had a scaled error \
-         estimate of {best_error:.3e}, where 1 means at tolerance); raise the limit with \
-         --max-intervals, or loosen --tol"
-    )]
+    #[error("{method}: {}", mesh_limit_text(*max_intervals, *intervals, *best_error))]
     MeshLimit {
         /// The method that failed.
         method: Method,
@@ -135,4 +130,21 @@ pub enum FormulationError {
         /// The value found.
         value: f64,
     },
+}
+
+/// The text of [`FormulationError::MeshLimit`]: what happened and what to change.
+fn mesh_limit_text(max_intervals: usize, intervals: usize, best_error: f64) -> String {
+    if intervals == 0 || !best_error.is_finite() {
+        format!(
+            "the mesh limit of {max_intervals} subintervals is below the solver's first mesh; \
+             raise it with --max-intervals"
+        )
+    } else {
+        format!(
+            "the tolerance was not met within the mesh limit of {max_intervals} subintervals \
+             (the best mesh tried, {intervals} subintervals, had a scaled error estimate of \
+             {best_error:.3e}, where 1 means at tolerance); raise the limit with \
+             --max-intervals, or loosen --tol"
+        )
+    }
 }

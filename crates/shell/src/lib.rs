@@ -82,6 +82,6 @@ pub use groups::Groups;
 pub use measure::{agreement, agreement_psi, agreement_z, median};
 pub use method::{Method, UnknownMethod};
 pub use regime::{critical_wbar2, Regime};
-pub use response::{reduce_angle, Jet, LoadSide, Response};
 pub use resonance::resonance_speeds;
+pub use response::{reduce_angle, Jet, LoadSide, Response};
 pub use ring::{InchPound, Load, Model, Ring, Speed, THICK_RING_RATIO};

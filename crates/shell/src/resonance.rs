@@ -82,8 +82,8 @@ fn bisect(alpha2: f64, kbar: f64, n: f64, mut lo: f64, mut hi: f64) -> Option<f6
 pub fn resonance_speeds(ring: &Ring, below: Speed) -> Vec<(u32, Speed)> {
     let a = ring.radius_m();
     let omega = below.rad_per_s();
-    let w_below = (omega * omega * a * a * ring.density_kg_m3() / ring.modulus_pa())
-        .min(1.0 - f64::EPSILON);
+    let w_below =
+        (omega * omega * a * a * ring.density_kg_m3() / ring.modulus_pa()).min(1.0 - f64::EPSILON);
     let t = ring.thickness_m() / a;
     let alpha2 = t * t / 12.0;
     let kbar = ring.foundation_n_m3() * a * a / (ring.modulus_pa() * ring.thickness_m());
@@ -150,16 +150,19 @@ mod tests {
                     .modal_stiffness(f64::from(*n))
             };
             // D(n) changes sign across the reported speed (not a pole: the pole is elsewhere).
-            assert!(d(wbar2 * (1.0 - 1e-9)) * d(wbar2 * (1.0 + 1e-9)) < 0.0, "n = {n}");
+            assert!(
+                d(wbar2 * (1.0 - 1e-9)) * d(wbar2 * (1.0 + 1e-9)) < 0.0,
+                "n = {n}"
+            );
             assert!((c.modal_stiffness(f64::from(*n)) / c.a2).abs() < 1e-8);
         }
         // sorted by speed
         assert!(found.windows(2).all(|p| p[0].1 <= p[1].1));
         // every mode with a sign change of D(n) on a fine scan below 20000 rpm is reported
         let a = ring.radius_m();
-        let wmax = (20_000.0 * std::f64::consts::PI / 30.0_f64).powi(2) * a * a
-            * ring.density_kg_m3()
-            / ring.modulus_pa();
+        let wmax =
+            (20_000.0 * std::f64::consts::PI / 30.0_f64).powi(2) * a * a * ring.density_kg_m3()
+                / ring.modulus_pa();
         for n in 2..60u32 {
             let pole = f64::from(n * n) / f64::from(n * n + 1);
             let mut changes = 0;

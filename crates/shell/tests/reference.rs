@@ -53,7 +53,11 @@ fn a_ring_as_thick_as_its_radius_is_refused_in_the_unit_given() {
     p.thickness_in = 10.0;
     let e = Ring::from_inch_pound(&p).unwrap_err();
     assert!(matches!(e, ModelError::NotThin { unit: "in", .. }), "{e}");
-    assert!(e.to_string().starts_with("thickness h = 10 in is not below radius a0 = 3.875 in"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("thickness h = 10 in is not below radius a0 = 3.875 in"),
+        "{e}"
+    );
     let e = Ring::new(0.1, 0.1, 0.02, 1e9, 1000.0, 1e6).unwrap_err();
     assert!(matches!(e, ModelError::NotThin { unit: "m", .. }), "{e}");
     p.thickness_in = 0.5; // h/a0 = 0.13: accepted (the CLI warns)
