@@ -333,7 +333,8 @@ fn the_series_warns_next_to_a_resonance() {
     assert_eq!(n, 6);
     let rpm = format!("{}", speed.rpm() * (1.0 + 1e-13));
     let (code, out, err) = run(&["solve", "--method", "ring-series", "--rpm", &rpm, "--json"]);
-    if code == 0 {
+    assert_eq!(code, 0, "{err}");
+    {
         let v: Value = serde_json::from_str(&out).unwrap();
         let w = &v["warnings"];
         let near = w
@@ -348,9 +349,6 @@ fn the_series_warns_next_to_a_resonance() {
             err.contains("warning: close to the modal resonance D(6) = 0"),
             "{err}"
         );
-    } else {
-        // refusing is the other honest answer
-        assert!(err.contains("resonance"), "{err}");
     }
 }
 

@@ -83,7 +83,7 @@ impl fmt::Display for Method {
 
 /// A name that is not one of [`Method::ALL`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown method {given:?}: must be one of eq15, ring-closed, ring-series, colloc-dodge, colloc-ring, colloc-coupled")]
+#[error("unknown method '{given}': must be one of eq15, ring-closed, ring-series, colloc-dodge, colloc-ring, colloc-coupled")]
 pub struct UnknownMethod {
     /// The name given.
     pub given: String,

@@ -41,7 +41,9 @@ pub enum ReferenceError {
         source: serde_json::Error,
     },
     /// A field is missing or not a decimal string.
-    #[error("{path}: case {case}: field {field:?} must be a decimal string (or an array of them)")]
+    #[error(
+        "{path}: case {case}: field \"{field}\" must be a decimal string (or an array of them)"
+    )]
     Field {
         /// The file.
         path: String,

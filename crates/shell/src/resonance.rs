@@ -88,7 +88,7 @@ pub fn resonance_speeds(ring: &Ring, below: Speed) -> Vec<(u32, Speed)> {
     let alpha2 = t * t / 12.0;
     let kbar = ring.foundation_n_m3() * a * a / (ring.modulus_pa() * ring.thickness_m());
     let mut out = Vec::new();
-    if !(w_below > 0.0) || !alpha2.is_finite() || !kbar.is_finite() {
+    if w_below.is_nan() || w_below <= 0.0 || !alpha2.is_finite() || !kbar.is_finite() {
         return out;
     }
     let turning = ((1.0 + kbar) / alpha2).powf(0.25) + 1.0;
