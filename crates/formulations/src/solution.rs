@@ -26,6 +26,10 @@ pub struct CollocationDiagnostics {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gauge_parameter: Option<f64>,
     /// The solver's report (mesh, error estimates, iterations, condition estimate, its time).
+    /// Its `scaled_error_estimate` is the solver's estimate of the error of `z` (and of `psi`
+    /// on the coupled form), each divided by its tolerance `atol + rtol |z|` with
+    /// `rtol = tol` and `atol = tol * absolute_scale` ([`crate::absolute_scale`]), maximised
+    /// over the mesh: at most 1 when the tolerance is met.
     pub solver: Diagnostics,
 }
 
