@@ -1,5 +1,5 @@
 //! The modal resonances of the complete ring: the speeds at which the modal stiffness `D(n)`
-//! (`docs/MATH.md` section 6) vanishes, so that the steady response to the standing load is
+//! (`docs/MATH.md` section 6.2.1) vanishes, so that the steady response to the standing load is
 //! unbounded in mode `n`.
 //!
 //! For a fixed ring (`alpha^2`, `kbar`) and wavenumber `n >= 2`, multiplying `alpha^2 D(n)` by
