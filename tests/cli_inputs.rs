@@ -432,3 +432,63 @@ fn json_errors_are_one_object_on_stderr_with_the_same_text() {
     let v = json(&["solve", "--json"]);
     assert_eq!(v["schema"], 1);
 }
+
+#[test]
+fn sweep_takes_the_shared_model_flags_and_records_the_facade_numbers_and_warnings() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.jsonl");
+    let out_s = out.to_str().unwrap();
+    let (code, _, err) = run(&[
+        "sweep",
+        "--preset",
+        "dodge1965",
+        "--grid",
+        "rpm=400,3500",
+        "--grid",
+        "load-lb=0,-1",
+        "--out",
+        out_s,
+        "--no-progress",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<Value> = std::fs::read_to_string(&out)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 4);
+    let solve = json(&["solve", "--json", "--method", "ring-closed"]);
+    let k = solve["physical"]["dynamic_stiffness_lb_per_in"]
+        .as_f64()
+        .unwrap();
+    for l in &lines[..2] {
+        // 400 rpm: zero load gives the limit, 1 lb the same number; no warnings
+        let s = l["dynamic_stiffness_lb_per_in"].as_f64().unwrap();
+        assert!((s - k).abs() < 1e-9 * k, "{l}");
+        assert!(l["warnings"].is_null(), "{l}");
+    }
+    for l in &lines[2..] {
+        // 3500 rpm is past critical: ring-closed refuses it
+        assert_eq!(l["status"], "error", "{l}");
+    }
+    let out2 = dir.path().join("t.jsonl");
+    let (code, _, err) = run(&[
+        "sweep",
+        "--method",
+        "ring-series",
+        "--rpm",
+        "3500",
+        "--grid",
+        "load-lb=-1,-2",
+        "--out",
+        out2.to_str().unwrap(),
+        "--no-progress",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&out2).unwrap();
+    assert_eq!(
+        text.matches("\"warnings\":\"negative-stiffness\"").count(),
+        2,
+        "{text}"
+    );
+}

@@ -61,6 +61,9 @@ pub struct Record {
     pub nearest_mode: Option<u32>,
     /// `D(n) / A2` at that mode.
     pub relative_modal_stiffness: Option<f64>,
+    /// The answer's warnings ([`crate::warnings::Warning::kind`]), `;`-separated
+    /// (`negative-stiffness;near-resonance`); absent when there are none.
+    pub warnings: Option<String>,
     /// Collocation: subintervals of the final mesh.
     pub intervals: Option<usize>,
     /// Collocation: largest scaled error estimate (below 1 is within tolerance).
@@ -99,6 +102,7 @@ impl Record {
             critical_rpm: None,
             nearest_mode: None,
             relative_modal_stiffness: None,
+            warnings: None,
             intervals: None,
             scaled_error_estimate: None,
             condition_estimate: None,

@@ -1,18 +1,20 @@
-//! The per-case solve of `ringstiff sweep` by any method ([`crate::methods::run_method`]).
+//! The per-case solve of `ringstiff sweep` by any method, through the facade
+//! ([`crate::api::analyse`], the numbers `ringstiff solve` prints).
 //!
 //! This file is the one seam between the sweep machinery (cases, shards, resume, writers, the
 //! parallel runner, none of which knows about methods) and the solution methods.
 
 use super::case::Case;
 use super::record::Record;
-use crate::methods::{run_method, Method, MethodOptions};
+use crate::api::{analyse, Stiffness};
+use crate::methods::{Method, MethodOptions};
 use formulations::nearest_resonance;
 use shell::Coefficients;
 use std::time::Instant;
 
 /// Solves one case by `method` and fills a [`Record`]: the load-point deflection
-/// `a0 (z(0) - z_p)`, the dynamic stiffness `P / (a0 (z(0) - z_p))` (absent at zero deflection or
-/// zero load), the closure gap `a0 * integral(psi')`, the regime, the critical speed, the nearest
+/// `a0 (z(0) - z_p)`, the dynamic stiffness `P / (a0 (z(0) - z_p))` (at zero load the
+/// load-independent limit, as `solve` reports it), the warnings, the closure gap `a0 * integral(psi')`, the regime, the critical speed, the nearest
 /// mode and, for the collocation routes, the solver's diagnostics. A refused case gives a record
 /// with status `error` and the route's message.
 pub fn solve_case(method: Method, options: &MethodOptions, case: &Case) -> Record {
@@ -26,17 +28,17 @@ pub fn solve_case(method: Method, options: &MethodOptions, case: &Case) -> Recor
         Ok(g) => g,
         Err(e) => return Record::failed(case, method.name(), &e.to_string()),
     };
-    let result = match run_method(method, &groups, &[], options, 1) {
-        Ok((_, r)) => r,
+    let analysis = match analyse(&groups, method, &[], options, 1) {
+        Ok(a) => a,
         Err(e) => {
             let mut r = Record::failed(case, method.name(), &e.to_string());
             r.solve_seconds = Some(start.elapsed().as_secs_f64());
             return r;
         }
     };
+    let result = &analysis.result;
     let a0_in = case.inputs.radius_in;
     let deflection = a0_in * result.load_point_deflection;
-    let load = case.inputs.load_lb;
     // The collocation routes report the nearest mode already; the others get it here.
     let (mode, relative) = match &result.diagnostics.collocation {
         Some(d) => (d.nearest_mode, d.relative_modal_stiffness),
@@ -44,8 +46,11 @@ pub fn solve_case(method: Method, options: &MethodOptions, case: &Case) -> Recor
     };
     record.regime = Some(result.regime.name().to_string());
     record.load_point_deflection_in = Some(deflection);
-    record.dynamic_stiffness_lb_per_in =
-        (deflection != 0.0 && load != 0.0).then(|| load / deflection);
+    record.dynamic_stiffness_lb_per_in = Stiffness::from_analysis(&model, &analysis)
+        .ok()
+        .map(|s| s.lb_per_in);
+    let kinds: Vec<&str> = analysis.warnings.iter().map(|w| w.kind()).collect();
+    record.warnings = (!kinds.is_empty()).then(|| kinds.join(";"));
     record.closure_gap_in = Some(a0_in * result.closure_gap);
     record.critical_rpm = model.critical_speed().ok().map(|s| s.rpm());
     record.nearest_mode = Some(mode);
