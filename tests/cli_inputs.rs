@@ -492,3 +492,9 @@ fn sweep_takes_the_shared_model_flags_and_records_the_facade_numbers_and_warning
         "{text}"
     );
 }
+
+#[test]
+fn the_clap_definition_is_consistent() {
+    use clap::CommandFactory;
+    ringstiff::cli::Cli::command().debug_assert();
+}
