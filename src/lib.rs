@@ -33,4 +33,5 @@ pub mod figures;
 pub mod methods;
 pub mod output;
 pub mod report_html;
+pub mod study;
 pub mod sweep;

@@ -17,7 +17,7 @@ const COLLOCATION: CollocationOptions = CollocationOptions::DEFAULT;
 #[derive(Debug, Parser)]
 #[command(name = "ringstiff", version, about)]
 pub struct Cli {
-    /// What to run; with none, `solve` on the paper's model at 400 rpm.
+    /// What to run; with none, `reproduce` (writes `out/`).
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -37,6 +37,9 @@ pub enum Command {
     Sweep(Box<crate::cli::sweep::SweepArgs>),
     /// Join the outputs of sweep shards into one file ordered by case.
     Merge(crate::cli::sweep::MergeArgs),
+    /// Dodge's study redone and extended: summary, figures, results.json, report.html (the
+    /// default job).
+    Reproduce(crate::cli::reproduce::ReproduceArgs),
 }
 
 /// A named physical model.

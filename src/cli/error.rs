@@ -35,6 +35,9 @@ pub enum CliError {
     /// `sweep` or `merge` failed (model file, grids, output).
     #[error(transparent)]
     Sweep(Box<crate::cli::sweep::SweepCommandError>),
+    /// `reproduce` failed (the study or its output).
+    #[error(transparent)]
+    Study(Box<crate::study::StudyError>),
     /// JSON serialization failed.
     #[error("writing JSON: {0}")]
     Json(#[from] serde_json::Error),

@@ -5,6 +5,7 @@ pub mod args;
 pub mod clap_error;
 pub mod compare;
 pub mod error;
+pub mod reproduce;
 pub mod solve;
 pub mod sweep;
 pub mod table1;
@@ -20,11 +21,12 @@ use std::io::Write;
 /// [`CliError`] for bad input (naming the flag, the value and why) or a failed write.
 pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
     match cli.command {
-        None => solve::run(&SolveArgs::defaults(), out),
+        None => reproduce::run(&reproduce::ReproduceArgs::defaults(), out),
         Some(Command::Solve(a)) => solve::run(&a, out),
         Some(Command::Table1(a)) => table1::run(&a, out),
         Some(Command::Compare(a)) => compare::run(&a, out),
         Some(Command::Sweep(a)) => sweep::run(&a, out),
         Some(Command::Merge(a)) => sweep::run_merge(&a, out),
+        Some(Command::Reproduce(a)) => reproduce::run(&a, out),
     }
 }

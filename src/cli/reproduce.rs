@@ -1,0 +1,86 @@
+//! `ringstiff reproduce`: Dodge's (1965) study redone and extended ([`crate::study`]): prints a
+//! summary and writes every figure, `results.json` and `report.html` into `--out DIR`.
+
+use crate::cli::error::CliError;
+use crate::study::{run_study, summary, write_outputs, StudyError, StudyOptions};
+use shell::{Load, Model, Ring, Speed};
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Arguments of `ringstiff reproduce`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ReproduceArgs {
+    /// Directory for the figures (SVG), results.json and report.html; created if missing,
+    /// files in it replaced whole.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Print a JSON summary (key speeds, deflections per lb, files) instead of the text.
+    #[arg(long)]
+    pub json: bool,
+    /// A coarser study (fewer speeds, loads, grid cells and work-precision points).
+    #[arg(long)]
+    pub quick: bool,
+}
+
+impl ReproduceArgs {
+    /// The arguments of a bare `ringstiff` (the default job).
+    pub fn defaults() -> Self {
+        Self {
+            out: PathBuf::from("out"),
+            json: false,
+            quick: false,
+        }
+    }
+}
+
+/// The paper's model: [`Ring::dodge1965`] at 400 rpm under 1 lb inward (the study's speeds
+/// come from [`StudyOptions`]; the speed matters only for the model's own record).
+pub fn preset_model() -> Model {
+    Model::new(
+        Ring::dodge1965(),
+        Speed::from_rpm(400.0).expect("400 rpm is a valid speed"),
+        Load::from_lb(-1.0).expect("-1 lb is a valid load"),
+    )
+}
+
+/// `ringstiff reproduce` on `model`.
+///
+/// # Errors
+/// [`CliError::Study`] if the study or its output fails (nothing is written then).
+pub fn run_on(model: &Model, a: &ReproduceArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let options = if a.quick {
+        StudyOptions::quick()
+    } else {
+        StudyOptions::paper()
+    };
+    let start = std::time::Instant::now();
+    let results = run_study(model, &options).map_err(study)?;
+    let written = write_outputs(&results, &a.out).map_err(study)?;
+    if a.json {
+        serde_json::to_writer(&mut *out, &summary::json(&results, &a.out, &written.files))?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    out.write_all(summary::text(&results).as_bytes())?;
+    let svgs = written.files.iter().filter(|f| f.ends_with(".svg")).count();
+    writeln!(
+        out,
+        "wrote {}/report.html, {}/results.json and {svgs} figures (SVG) in {:.2} s",
+        a.out.display(),
+        a.out.display(),
+        start.elapsed().as_secs_f64()
+    )?;
+    Ok(())
+}
+
+/// `ringstiff reproduce` on the paper's model.
+///
+/// # Errors
+/// As [`run_on`].
+pub fn run(a: &ReproduceArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    run_on(&preset_model(), a, out)
+}
+
+fn study(e: StudyError) -> CliError {
+    CliError::Study(Box::new(e))
+}

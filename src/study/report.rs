@@ -1,0 +1,247 @@
+//! `report.html`: the study on one self-contained page ([`crate::report_html`]): the summary,
+//! then one section per part with its figures inline and its tables.
+
+use super::load_deflection::Role;
+use super::plots::{NamedFigure, Part};
+use super::results::StudyResults;
+use crate::report_html::{Block, HtmlReport, Section, Table};
+
+fn f(v: Option<f64>, digits: usize) -> String {
+    v.map_or_else(|| "not defined".to_string(), |x| format!("{x:.digits$}"))
+}
+
+fn figures_of(figs: &[(Part, NamedFigure)], part: Part) -> Vec<Block> {
+    figs.iter()
+        .filter(|(p, _)| *p == part)
+        .map(|(_, nf)| Block::Figure {
+            svg: nf.svg.clone(),
+            caption: format!("{} ({})", nf.caption, nf.file),
+        })
+        .collect()
+}
+
+/// The page.
+pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str) -> String {
+    let mut sections = Vec::new();
+    // Load against deflection.
+    let mut blocks = vec![Block::Paragraph(
+        "The paper's Figs. 6-10 (0, 400, 800, 1200, 1600 rpm) survive only as captions; they are \
+         redone here. Deflection is the dial gauge's a0 (z(0) - z_p), inward loads and \
+         deflections plotted positive. Eq. 15 and its collocation twin (the Dodge closure) agree \
+         to solver tolerance; the complete ring in closed form and by collocation agree to \
+         solver tolerance; the two pairs differ by what Eq. 15 leaves out (docs/MATH.md section 7)."
+            .into(),
+    )];
+    let mut per_lb = Table {
+        caption: Some("Deflection per lb and dynamic stiffness at the model's load".into()),
+        header: vec![
+            "rpm".into(),
+            "answer".into(),
+            "method".into(),
+            "deflection [in/lb]".into(),
+            "deflection [mm/N]".into(),
+            "stiffness [lb/in]".into(),
+            "stiffness [N/m]".into(),
+            "note".into(),
+        ],
+        rows: Vec::new(),
+    };
+    for s in &results.load_deflection {
+        for c in &s.curves {
+            per_lb.rows.push(vec![
+                format!("{:.0}", s.rpm),
+                c.label.into(),
+                c.method.map_or("none".into(), |m| m.to_string()),
+                f(c.deflection_per_lb_in, 5),
+                f(c.deflection_per_n_mm, 5),
+                f(c.stiffness_lb_per_in, 3),
+                f(c.stiffness_n_per_m, 1),
+                c.note.clone().unwrap_or_default(),
+            ]);
+        }
+    }
+    blocks.push(Block::Table(per_lb));
+    blocks.extend(figures_of(figs, Part::LoadDeflection));
+    for s in &results.load_deflection {
+        let mut header = vec!["load [lb]".to_string(), "load [N]".to_string()];
+        header.extend(Role::ALL.iter().map(|r| format!("{} [in]", r.label())));
+        if !s.measured.is_empty() {
+            header.push("Table 1, measured [in]".into());
+        }
+        let loads: Vec<f64> = s
+            .curves
+            .iter()
+            .find(|c| !c.points.is_empty())
+            .map(|c| c.points.iter().map(|p| p.load_lb).collect())
+            .unwrap_or_default();
+        let mut all_loads = loads.clone();
+        for m in &s.measured {
+            if !all_loads.contains(&m.load_lb) {
+                all_loads.push(m.load_lb);
+            }
+        }
+        all_loads.sort_by(|a, b| b.total_cmp(a));
+        let rows = all_loads
+            .iter()
+            .map(|&l| {
+                let mut row = vec![format!("{l}"), format!("{:.3}", l * shell::units::N_PER_LBF)];
+                for role in Role::ALL {
+                    let c = s.curve(role);
+                    let v = c.and_then(|c| c.points.iter().find(|p| p.load_lb == l));
+                    row.push(match (c, v) {
+                        (_, Some(p)) => format!("{:.5}", p.deflection_in),
+                        (Some(c), None) if c.points.is_empty() => "not defined".into(),
+                        _ => String::new(),
+                    });
+                }
+                if !s.measured.is_empty() {
+                    row.push(
+                        s.measured
+                            .iter()
+                            .find(|m| m.load_lb == l)
+                            .map_or(String::new(), |m| format!("{:.3}", m.deflection_in)),
+                    );
+                }
+                row
+            })
+            .collect();
+        blocks.push(Block::Table(Table {
+            caption: Some(format!(
+                "{:.0} rpm: load-point deflection a0 (z(0) - z_p), outward positive{}",
+                s.rpm,
+                if s.rpm == 0.0 {
+                    " (Eq. 15 and the Dodge closure are not defined at rest; the complete ring answers by its series and by the coupled collocation)"
+                } else {
+                    ""
+                }
+            )),
+            header,
+            rows,
+        }));
+    }
+    sections.push(Section { heading: "Load against deflection (Figs. 6-10)".into(), blocks });
+
+    // Around the ring.
+    let mut blocks = vec![Block::Paragraph(
+        "w - w_p and v around the ring, Eq. 15 against the complete ring. The complete ring's \
+         tangential displacement closes; Eq. 15's jumps at 180 deg by a0 times the closure gap \
+         (docs/MATH.md section 7.1)."
+            .into(),
+    )];
+    blocks.push(Block::Table(Table {
+        caption: Some("At the load and opposite it, and the closure gap".into()),
+        header: vec![
+            "rpm".into(),
+            "ring w - w_p at 0 deg [in]".into(),
+            "ring w - w_p at 180 deg [in]".into(),
+            "Eq. 15 w - w_p at 0 deg [in]".into(),
+            "Eq. 15 w - w_p at 180 deg [in]".into(),
+            "Eq. 15 a0 * gap [in]".into(),
+            "Eq. 15 a0 * gap [mm]".into(),
+            "ring a0 * gap [in]".into(),
+        ],
+        rows: results
+            .around_ring
+            .iter()
+            .map(|a| {
+                let mid = a.theta_deg.len() / 2;
+                let last = a.theta_deg.len() - 1;
+                let e = a.eq15.as_ref();
+                vec![
+                    format!("{:.0}", a.rpm),
+                    format!("{:.5}", a.ring.w_minus_wp_in[mid]),
+                    format!("{:.5}", a.ring.w_minus_wp_in[last]),
+                    f(e.map(|e| e.w_minus_wp_in[mid]), 5),
+                    f(e.map(|e| e.w_minus_wp_in[last]), 5),
+                    e.map_or("not defined".into(), |e| format!("{:.4e}", e.closure_gap_in)),
+                    e.map_or("not defined".into(), |e| format!("{:.4e}", e.closure_gap_mm)),
+                    format!("{:.1e}", a.ring.closure_gap_in),
+                ]
+            })
+            .collect(),
+    }));
+    blocks.extend(figures_of(figs, Part::AroundRing));
+    sections.push(Section { heading: "Deflection around the ring".into(), blocks });
+
+    // Stiffness.
+    let s = &results.stiffness_speed;
+    let mut rows = vec![vec!["first critical speed".into(), format!("{:.2}", s.critical_rpm)]];
+    if let Some(z) = s.eq15_zero_rpm {
+        rows.push(vec!["Eq. 15 load-point deflection = 0 (stiffness changes sign)".into(), format!("{z:.2}")]);
+    }
+    if let Some(b) = s.eq15_within {
+        rows.push(vec![format!("Eq. 15 within {:.0}% of the ring: from", 100.0 * b.tolerance), format!("{:.2}", b.from_rpm)]);
+        rows.push(vec![format!("Eq. 15 within {:.0}% of the ring: to", 100.0 * b.tolerance), format!("{:.2}", b.to_rpm)]);
+    }
+    if let Some(r) = s.ring_first_nonpositive_rpm {
+        rows.push(vec!["first sampled speed with ring stiffness <= 0".into(), format!("{r:.2}")]);
+    }
+    for r in &s.resonances {
+        rows.push(vec![format!("resonance D({}) = 0", r.n), format!("{:.2}", r.rpm)]);
+    }
+    let blocks = {
+        let mut b = vec![Block::Table(Table {
+            caption: Some("Speeds that matter [rpm]".into()),
+            header: vec!["what".into(), "speed [rpm]".into()],
+            rows,
+        })];
+        b.extend(figures_of(figs, Part::StiffnessSpeed));
+        b
+    };
+    sections.push(Section { heading: "Dynamic stiffness against speed".into(), blocks });
+
+    // Ratio map.
+    sections.push(Section {
+        heading: "Where Eq. 15 can be trusted".into(),
+        blocks: figures_of(figs, Part::RatioMap),
+    });
+
+    // Work-precision.
+    let w = &results.work_precision;
+    let mut blocks = figures_of(figs, Part::WorkPrecision);
+    blocks.push(Block::Table(Table {
+        caption: Some(format!(
+            "Every work-precision point at {:.0} rpm (error: max over {} off-mesh angles, relative; time: median of {} solves)",
+            w.rpm, w.angles, w.repeats
+        )),
+        header: vec![
+            "form".into(), "k".into(), "tol".into(), "error of z".into(), "error of psi".into(),
+            "intervals".into(), "scaled error estimate".into(), "condition estimate".into(), "time [us]".into(),
+        ],
+        rows: w
+            .points
+            .iter()
+            .map(|p| {
+                let d = p.diagnostics.as_ref();
+                vec![
+                    p.form.label(),
+                    p.k.to_string(),
+                    format!("{:.0e}", p.tol),
+                    p.error_z.map_or_else(|| p.error.clone().unwrap_or_default(), |e| format!("{e:.2e}")),
+                    p.error_psi.map_or(String::new(), |e| format!("{e:.2e}")),
+                    d.map_or(String::new(), |d| d.solver.intervals.to_string()),
+                    d.map_or(String::new(), |d| format!("{:.2e}", d.solver.scaled_error_estimate)),
+                    d.map_or(String::new(), |d| format!("{:.2e}", d.solver.condition_estimate)),
+                    p.seconds.map_or(String::new(), |s| format!("{:.1}", s * 1e6)),
+                ]
+            })
+            .collect(),
+    }));
+    sections.push(Section { heading: "Work-precision of the solver".into(), blocks });
+
+    HtmlReport {
+        title: "Dodge (1965), redone and extended: ringstiff reproduce".into(),
+        intro: vec![
+            Block::Paragraph(
+                "R. N. Dodge, \"The Dynamic Stiffness of a Pneumatic Tire Model\", SAE 650491 \
+                 (1965): a thin ring on an elastic foundation, spinning, under a point load that \
+                 stands still in space. Every number on this page is in results.json next to it; \
+                 the equations are in docs/MATH.md."
+                    .into(),
+            ),
+            Block::Preformatted(summary.to_string()),
+        ],
+        sections,
+    }
+    .to_html()
+}

@@ -1,0 +1,111 @@
+//! Everything the study computed, as `out/results.json` (serde): every number carries its unit
+//! in its key (`_in`, `_mm`, `_lb`, `_n`, `_rpm`, `_lb_per_in`, `_n_per_m`, `_seconds`, ...;
+//! [`UNITS`] spells them out in the file), and the collocation solves carry the solver's
+//! diagnostics whole.
+
+use super::around_ring::AroundRing;
+use super::load_deflection::SpeedLoadDeflection;
+use super::ratio_map::RatioMap;
+use super::stiffness_speed::StiffnessSpeed;
+use super::work_precision::WorkPrecision;
+use super::Study;
+use crate::output::report::{GroupsReport, RingReport};
+use serde::Serialize;
+
+/// The key suffixes and the units they mean, written into `results.json` as `units`.
+pub const UNITS: [(&str, &str); 14] = [
+    ("_in", "inch"),
+    ("_mm", "millimetre"),
+    ("_lb", "pound-force (outward positive for loads)"),
+    ("_n", "newton"),
+    ("rpm, _rpm", "revolutions per minute"),
+    ("_rad_per_s", "radian per second"),
+    ("_lb_per_in", "pound-force per inch (stiffness)"),
+    ("_n_per_m", "newton per metre (stiffness)"),
+    ("_per_lb_in", "inch of deflection per pound-force of load"),
+    ("_per_n_mm", "millimetre of deflection per newton of load"),
+    ("_lb_in3", "pound-force per cubic inch (foundation modulus)"),
+    ("_n_m3", "newton per cubic metre (foundation modulus)"),
+    ("_deg", "degree"),
+    ("seconds, _seconds", "second (wall time)"),
+];
+
+/// The model the study ran on.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModelReport {
+    /// The ring in both unit systems (SI keys are metres, pascals, kg/m^3, N/m^3).
+    pub ring: RingReport,
+    /// The model's load, lb (outward positive).
+    pub load_lb: f64,
+    /// The same, N.
+    pub load_n: f64,
+    /// The groups at rest under the model's load (`wbar^2 = 0`).
+    pub groups_at_rest: GroupsReport,
+    /// The first critical speed, rpm.
+    pub critical_rpm: f64,
+}
+
+/// The whole study.
+#[derive(Debug, Clone, Serialize)]
+pub struct StudyResults {
+    /// `ringstiff reproduce`.
+    pub tool: &'static str,
+    /// The package version.
+    pub version: &'static str,
+    /// Units of the key suffixes.
+    pub units: std::collections::BTreeMap<&'static str, &'static str>,
+    /// The model.
+    pub model: ModelReport,
+    /// Load against deflection at each speed (Figs. 6-10).
+    pub load_deflection: Vec<SpeedLoadDeflection>,
+    /// `w(theta)`, `v(theta)` at each speed.
+    pub around_ring: Vec<AroundRing>,
+    /// Dynamic stiffness against speed.
+    pub stiffness_speed: StiffnessSpeed,
+    /// Eq. 15 / complete ring over speed and foundation modulus.
+    pub ratio_map: RatioMap,
+    /// The solver's work-precision.
+    pub work_precision: WorkPrecision,
+    /// Wall time of the computation (not the output), seconds.
+    pub compute_seconds: f64,
+}
+
+impl StudyResults {
+    pub(crate) fn new(
+        study: &Study,
+        load_deflection: Vec<SpeedLoadDeflection>,
+        around_ring: Vec<AroundRing>,
+        stiffness_speed: StiffnessSpeed,
+        ratio_map: RatioMap,
+        work_precision: WorkPrecision,
+        compute_seconds: f64,
+    ) -> Self {
+        let m = &study.model;
+        Self {
+            tool: "ringstiff reproduce",
+            version: env!("CARGO_PKG_VERSION"),
+            units: UNITS.into_iter().collect(),
+            model: ModelReport {
+                ring: RingReport {
+                    inch_pound: m.ring.inch_pound(),
+                    si: m.ring,
+                },
+                load_lb: m.load.lb(),
+                load_n: m.load.newtons(),
+                groups_at_rest: GroupsReport::from(&study.groups_at_rest),
+                critical_rpm: study.critical_rpm,
+            },
+            load_deflection,
+            around_ring,
+            stiffness_speed,
+            ratio_map,
+            work_precision,
+            compute_seconds,
+        }
+    }
+
+    /// The load-deflection results at `rpm`.
+    pub fn at_speed(&self, rpm: f64) -> Option<&SpeedLoadDeflection> {
+        self.load_deflection.iter().find(|s| s.rpm == rpm)
+    }
+}

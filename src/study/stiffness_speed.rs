@@ -1,0 +1,178 @@
+//! Dynamic stiffness `P / (a0 (z(0) - z_p))` against speed, from rest to past the first
+//! critical speed, by the complete ring (its series everywhere, its closed form below the
+//! critical speed) and by Eq. 15 (between rest and the critical speed, where it is defined).
+//!
+//! Near the critical speed Eq. 15's load-point deflection passes through zero (about 2965 rpm
+//! for the paper's model) and its stiffness turns negative: [`StiffnessSpeed::eq15_zero_rpm`]
+//! is that speed, found by bisection on Eq. 15's load-point deflection. The complete ring's
+//! stays positive up to its first resonance `D(n) = 0` ([`super::resonances`]).
+//! [`StiffnessSpeed::eq15_within`] is the band of speeds in which Eq. 15 is within
+//! [`TRUST_TOLERANCE`] of the complete ring.
+
+use super::resonances::{bisect, resonances, Resonance};
+use super::{Study, StudyError, StudyOptions};
+use crate::methods::{Method, MethodOptions};
+use serde::Serialize;
+use shell::units::N_M_PER_LB_IN;
+
+/// Eq. 15 is called usable where its load-point deflection is within this fraction of the
+/// complete ring's.
+pub const TRUST_TOLERANCE: f64 = 0.10;
+
+/// The speeds at which Eq. 15 is within [`TRUST_TOLERANCE`] of the complete ring.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SpeedBand {
+    /// The tolerance (fraction).
+    pub tolerance: f64,
+    /// Lowest speed of the band, rpm.
+    pub from_rpm: f64,
+    /// Highest speed of the band, rpm.
+    pub to_rpm: f64,
+}
+
+/// The stiffness curves.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StiffnessSpeed {
+    /// Load, lb (outward positive).
+    pub load_lb: f64,
+    /// Speeds, rpm.
+    pub rpm: Vec<f64>,
+    /// The complete ring by its series, lb/in (`None` where the series refuses: at a resonance).
+    pub ring_series_lb_per_in: Vec<Option<f64>>,
+    /// The complete ring in closed form, lb/in (below the critical speed).
+    pub ring_closed_lb_per_in: Vec<Option<f64>>,
+    /// Eq. 15, lb/in (between rest and the critical speed).
+    pub eq15_lb_per_in: Vec<Option<f64>>,
+    /// lb/in to N/m.
+    pub n_per_m_per_lb_per_in: f64,
+    /// The first critical speed, rpm.
+    pub critical_rpm: f64,
+    /// The modal resonances `D(n) = 0` up to the last speed, sorted by speed.
+    pub resonances: Vec<Resonance>,
+    /// Every speed below the critical one at which Eq. 15's load-point deflection passes
+    /// through zero (its stiffness changes sign), rpm, increasing. For the paper's model there
+    /// are two: one at a few tens of rpm, where Eq. 15's long wave `C1 ~ 1/b1^2` takes over as
+    /// the speed falls to rest, and one just below the critical speed.
+    pub eq15_zeros_rpm: Vec<f64>,
+    /// Where Eq. 15 stops being usable on the way up: the first zero of its load-point
+    /// deflection above the speeds where it is within [`TRUST_TOLERANCE`] of the ring (above
+    /// rest if it never is), rpm; `None` if there is none below the critical speed.
+    pub eq15_zero_rpm: Option<f64>,
+    /// The first speed at which the complete ring's stiffness (series) is not positive, rpm.
+    pub ring_first_nonpositive_rpm: Option<f64>,
+    /// Where Eq. 15 is within [`TRUST_TOLERANCE`] of the complete ring.
+    pub eq15_within: Option<SpeedBand>,
+}
+
+/// The stiffness curves of the study.
+///
+/// # Errors
+/// [`StudyError::Model`] for a speed out of range.
+pub fn compute(study: &Study, options: &StudyOptions) -> Result<StiffnessSpeed, StudyError> {
+    let load = study.load_lb();
+    let crit = study.critical_rpm;
+    let max_rpm = options.stiffness_max_critical * crit;
+    let n = options.stiffness_speeds;
+    let rpm: Vec<f64> = (0..n).map(|i| max_rpm * i as f64 / (n - 1) as f64).collect();
+    let stiffness = |method: Method, r: f64| -> Option<f64> {
+        let solved = study
+            .solve(method, r, load, &MethodOptions::DEFAULT)
+            .ok()?;
+        let s = load / study.deflection_in(solved.response());
+        s.is_finite().then_some(s)
+    };
+    let ring_series: Vec<Option<f64>> = rpm.iter().map(|&r| stiffness(Method::RingSeries, r)).collect();
+    let ring_closed: Vec<Option<f64>> = rpm.iter().map(|&r| stiffness(Method::RingClosed, r)).collect();
+    let eq15: Vec<Option<f64>> = rpm.iter().map(|&r| stiffness(Method::Eq15, r)).collect();
+    let ring_first_nonpositive_rpm = rpm
+        .iter()
+        .zip(&ring_series)
+        .find(|(_, s)| s.is_some_and(|s| s <= 0.0))
+        .map(|(r, _)| *r);
+    let eq15_zeros_rpm = eq15_zeros(study, &rpm)?;
+    let eq15_within = trust_band(study, &rpm)?;
+    let above = eq15_within.map_or(0.0, |b| b.from_rpm);
+    Ok(StiffnessSpeed {
+        load_lb: load,
+        eq15_zero_rpm: eq15_zeros_rpm.iter().copied().find(|&z| z > above),
+        eq15_zeros_rpm,
+        eq15_within,
+        resonances: resonances(study, max_rpm, 4 * n)?,
+        rpm,
+        ring_series_lb_per_in: ring_series,
+        ring_closed_lb_per_in: ring_closed,
+        eq15_lb_per_in: eq15,
+        n_per_m_per_lb_per_in: N_M_PER_LB_IN,
+        critical_rpm: crit,
+        ring_first_nonpositive_rpm,
+    })
+}
+
+/// Eq. 15's load-point deflection at `rpm`, in (`None` where it is not defined).
+fn eq15_deflection(study: &Study, rpm: f64) -> Option<f64> {
+    let s = study
+        .solve(Method::Eq15, rpm, study.load_lb(), &MethodOptions::DEFAULT)
+        .ok()?;
+    Some(study.deflection_in(s.response()))
+}
+
+/// The speeds below the critical one at which Eq. 15's deflection changes sign (on the grid
+/// `rpm`, refined by bisection).
+fn eq15_zeros(study: &Study, rpm: &[f64]) -> Result<Vec<f64>, StudyError> {
+    let crit = study.critical_rpm;
+    let mut speeds: Vec<f64> = rpm.iter().copied().filter(|&r| r > 0.0 && r < crit).collect();
+    speeds.push(crit * (1.0 - 1e-9));
+    let mut prev: Option<(f64, f64)> = None;
+    let mut zeros = Vec::new();
+    for r in speeds {
+        let Some(d) = eq15_deflection(study, r) else {
+            continue;
+        };
+        if let Some((r0, d0)) = prev {
+            if d0.signum() != d.signum() {
+                let f = |x: f64| {
+                    eq15_deflection(study, x).ok_or(StudyError::Option {
+                        name: "speed",
+                        value: x,
+                        constraint: "Eq. 15 must be defined inside the bracket",
+                    })
+                };
+                zeros.push(bisect(f, r0, r)?);
+            }
+        }
+        prev = Some((r, d));
+    }
+    Ok(zeros)
+}
+
+/// `Eq. 15 / ring - 1` at `rpm`, both as load-point deflections.
+fn excess(study: &Study, rpm: f64) -> Option<f64> {
+    let ring = study
+        .solve(Method::RingClosed, rpm, study.load_lb(), &MethodOptions::DEFAULT)
+        .ok()?;
+    Some(eq15_deflection(study, rpm)? / study.deflection_in(ring.response()) - 1.0)
+}
+
+/// The band around the speeds where `|Eq. 15 / ring - 1| <= TRUST_TOLERANCE`, ends bisected.
+fn trust_band(study: &Study, rpm: &[f64]) -> Result<Option<SpeedBand>, StudyError> {
+    let inside = |r: f64| excess(study, r).is_some_and(|e| e.abs() <= TRUST_TOLERANCE);
+    let ok: Vec<f64> = rpm.iter().copied().filter(|&r| r > 0.0 && inside(r)).collect();
+    let (Some(&first), Some(&last)) = (ok.first(), ok.last()) else {
+        return Ok(None);
+    };
+    let step = rpm.get(1).copied().unwrap_or(1.0);
+    let g = |r: f64| -> Result<f64, StudyError> {
+        Ok(excess(study, r).map_or(f64::INFINITY, |e| e.abs() - TRUST_TOLERANCE))
+    };
+    let lo = if first - step > 0.0 {
+        bisect(g, first - step, first)?
+    } else {
+        bisect(g, first * 1e-3, first)?
+    };
+    let hi = bisect(g, last, (last + step).min(study.critical_rpm * (1.0 - 1e-9)))?;
+    Ok(Some(SpeedBand {
+        tolerance: TRUST_TOLERANCE,
+        from_rpm: lo,
+        to_rpm: hi,
+    }))
+}
