@@ -6,8 +6,25 @@ use cli_support::{floats, json, run};
 use serde_json::Value;
 
 #[test]
-fn no_arguments_prints_the_default_table() {
-    let (code, out, err) = run(&[]);
+fn no_arguments_runs_reproduce_into_out() {
+    // The default job is `ringstiff reproduce`: it writes `out/` in the working directory.
+    let tmp = tempfile::tempdir().unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_ringstiff"))
+        .current_dir(tmp.path())
+        .output()
+        .expect("the binary runs");
+    let (out, err) = (String::from_utf8(o.stdout).unwrap(), String::from_utf8(o.stderr).unwrap());
+    assert!(o.status.success(), "{err}");
+    assert!(out.contains("ringstiff reproduce") && out.contains("400"), "{out}");
+    assert!(out.contains("stops being usable") && !out.contains("NaN"), "{out}");
+    for f in ["report.html", "results.json", "stiffness_speed.svg"] {
+        assert!(tmp.path().join("out").join(f).is_file(), "{f}");
+    }
+}
+
+#[test]
+fn bare_solve_prints_the_table_at_400_rpm() {
+    let (code, out, err) = run(&["solve"]);
     assert_eq!(code, 0, "{err}");
     assert!(
         out.contains("ring-closed") && out.contains("400 rpm"),

@@ -87,7 +87,7 @@ fn load_deflection(s: &SpeedLoadDeflection) -> Result<NamedFigure, FigureError> 
             continue;
         }
         let name = match (c.method, c.role.method_at(s.rpm).1) {
-            (Some(m), Some(_)) => format!("{} (by {m})", c.label),
+            (Some(m), Some(_)) => format!("{}: not defined at rest, {m} answers", c.label),
             _ => c.label.to_string(),
         };
         series.push(Series {
@@ -107,7 +107,7 @@ fn load_deflection(s: &SpeedLoadDeflection) -> Result<NamedFigure, FigureError> 
     };
     let mut title = format!("Load against deflection at {:.0} rpm", s.rpm);
     if !missing.is_empty() {
-        title.push_str(" (Eq. 15: not defined at rest)");
+        title.push_str(" (Eq. 15, Dodge closure: not defined at rest)");
     }
     let chart = LineChart {
         title,
@@ -147,7 +147,7 @@ fn ring_series(a: &AroundRing, pick: impl Fn(&super::around_ring::RingCurve) -> 
     }];
     if let Some(e) = &a.eq15 {
         out.push(Series {
-            name: "Eq. 15".into(),
+            name: format!("Eq. 15, v(180) - v(-180) = {:.3e} in", e.closure_gap_in),
             points: a.theta_deg.iter().copied().zip(pick(e).iter().copied()).collect(),
             style: LineStyle::palette(1).dashed(),
         });
@@ -155,9 +155,29 @@ fn ring_series(a: &AroundRing, pick: impl Fn(&super::around_ring::RingCurve) -> 
     out
 }
 
+fn load_text(lb: f64) -> String {
+    if lb < 0.0 {
+        format!("{} lb inward", -lb)
+    } else {
+        format!("{lb} lb outward")
+    }
+}
+
+/// The axis fitted to every `v` of `a`, with room above the curves for the legend.
+fn headroom(axis: Axis, a: &AroundRing) -> Axis {
+    let all = a.ring.v_in.iter().chain(a.eq15.iter().flat_map(|e| e.v_in.iter()));
+    let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+    if lo < hi {
+        let span = hi - lo;
+        axis.with_range(lo - 0.04 * span, hi + 0.3 * span)
+    } else {
+        axis
+    }
+}
+
 fn around_ring_w(a: &AroundRing) -> Result<NamedFigure, FigureError> {
     let chart = LineChart {
-        title: format!("Radial deflection around the ring at {:.0} rpm, {} lb", a.rpm, a.load_lb),
+        title: format!("Radial deflection around the ring at {:.0} rpm, {}", a.rpm, load_text(a.load_lb)),
         x: Axis::linear("angle from the load theta [deg]").with_range(-180.0, 180.0),
         y: Axis::linear("radial w - w_p [in]"),
         y2: Some(SecondaryAxis { label: "radial w - w_p [mm]".into(), factor: M_PER_IN * 1e3 }),
@@ -181,24 +201,13 @@ fn around_ring_w(a: &AroundRing) -> Result<NamedFigure, FigureError> {
 }
 
 fn around_ring_v(a: &AroundRing) -> Result<NamedFigure, FigureError> {
-    let markers = a
-        .eq15
-        .as_ref()
-        .map(|e| {
-            vec![VerticalMarker {
-                x: 180.0,
-                label: format!("Eq. 15: v(180) - v(-180) = a0 * gap = {:.3e} in", e.closure_gap_in),
-            }]
-        })
-        .unwrap_or_default();
     let chart = LineChart {
         title: format!("Tangential displacement around the ring at {:.0} rpm", a.rpm),
         x: Axis::linear("angle from the load theta [deg]").with_range(-180.0, 180.0),
-        y: Axis::linear("tangential v [in]"),
+        y: headroom(Axis::linear("tangential v [in]"), a),
         y2: Some(SecondaryAxis { label: "tangential v [mm]".into(), factor: M_PER_IN * 1e3 }),
         series: ring_series(a, |c| &c.v_in),
-        markers,
-        legend: LegendPosition::LowerLeft,
+        legend: LegendPosition::UpperLeft,
         ..LineChart::default()
     };
     let mut caption = format!(
@@ -226,31 +235,37 @@ fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureEr
     let pts = |v: &[Option<f64>]| -> Vec<(f64, f64)> {
         s.rpm.iter().zip(v).map(|(&r, y)| (r, y.unwrap_or(f64::NAN))).collect()
     };
-    let ring_max = s
+    // The y range follows the ring at rest, so that the poles (Eq. 15's zero, the ring's
+    // zeros between resonances) do not flatten the curves.
+    let at_rest = s
         .ring_series_lb_per_in
         .iter()
         .flatten()
-        .fold(0.0f64, |a, &b| a.max(b));
+        .next()
+        .copied()
+        .unwrap_or(1.0)
+        .abs();
     let (x0, x1) = (if zoom { 0.85 * s.critical_rpm } else { 0.0 }, *s.rpm.last().unwrap_or(&1.0));
-    let (y0, y1) = (-0.5 * ring_max, 1.5 * ring_max);
+    let (y0, y1) = if zoom { (-1.5 * at_rest, 1.5 * at_rest) } else { (-1.2 * at_rest, 2.4 * at_rest) };
     let mut markers = vec![VerticalMarker {
         x: s.critical_rpm,
-        label: format!("critical {:.0} rpm", s.critical_rpm),
+        label: format!("critical {:.1}", s.critical_rpm),
     }];
     if let Some(z) = s.eq15_zero_rpm {
-        markers.push(VerticalMarker { x: z, label: format!("Eq. 15 w(0) = 0: {z:.0} rpm") });
+        markers.push(VerticalMarker { x: z, label: format!("Eq. 15 w(0) = 0: {z:.1}") });
     }
     let shown: Vec<_> = s.resonances.iter().filter(|r| r.rpm >= x0 && r.rpm <= x1).collect();
-    for r in shown.iter().take(if zoom { 8 } else { 3 }) {
+    for r in shown.iter().take(if zoom { 8 } else { 1 }) {
         markers.push(VerticalMarker { x: r.rpm, label: format!("D({}) = 0", r.n) });
     }
+    markers.sort_by(|a, b| a.x.total_cmp(&b.x));
     let chart = LineChart {
         title: if zoom {
             "Dynamic stiffness near the critical speed".into()
         } else {
             "Dynamic stiffness against speed".into()
         },
-        x: Axis::linear("speed [rpm]").with_range(x0, x1),
+        x: Axis::linear(if zoom { "speed [rpm] (markers in rpm)" } else { "speed [rpm] (markers in rpm; all resonances in the next figure)" }).with_range(x0, x1),
         y: Axis::linear("dynamic stiffness P / (a0 (z(0) - z_p)) [lb/in]").with_range(y0, y1),
         y2: Some(SecondaryAxis {
             label: "dynamic stiffness [N/m]".into(),
@@ -278,11 +293,13 @@ fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureEr
         ..LineChart::default()
     };
     let caption = format!(
-        "Dynamic stiffness against speed, {} lb load. The y range is clipped to {:.0}..{:.0} \
-         lb/in: near {} Eq. 15's load-point deflection passes through zero and its stiffness \
-         runs to infinity and turns negative; at each resonance D(n) = 0 the ring's runs to \
-         zero. Resonances in range: {}.",
+        "Dynamic stiffness against speed, {} lb load{}. The y range is clipped to {:.0}..{:.0} \
+         lb/in: at {} Eq. 15's load-point deflection passes through zero and its stiffness \
+         runs to infinity and turns negative (it does so near rest too, where Eq. 15 diverges); \
+         at each resonance D(n) = 0 the ring's stiffness passes through zero, and between \
+         resonances its deflection does, so it runs to infinity there. Resonances in range: {}.",
         s.load_lb,
+        if zoom { ", near the critical speed" } else { "" },
         y0,
         y1,
         s.eq15_zero_rpm.map_or("the critical speed".to_string(), |z| format!("{z:.1} rpm")),
@@ -384,11 +401,34 @@ fn work_precision(w: &WorkPrecision, coupled: bool) -> Result<NamedFigure, Figur
              max |z - z_ref| / max |z_ref| over {} off-mesh angles (+-pi i/997) against the \
              closed form; time = median of {} solves, measured when this report was made (so \
              it varies with the machine and its load). Each line runs over the tolerances {} \
-             (left to right). Solid: two regions; dashed: half ring.",
+             (left to right). Solid: two regions; dashed: half ring.{}",
             w.rpm,
             w.angles,
             w.repeats,
-            tols.join(", ")
+            tols.join(", "),
+            findings(w, method)
         ),
     })
+}
+
+/// The points of `method` where the solver failed or its error exceeds 10x the tolerance.
+pub fn findings(w: &WorkPrecision, method: Method) -> String {
+    let mut out = String::new();
+    for p in w.points.iter().filter(|p| p.form.method == method) {
+        match (p.error_z, &p.error) {
+            (_, Some(e)) => out.push_str(&format!(
+                " Failed at k = {}, tol {:.0e} ({}): {e}.",
+                p.k, p.tol, p.form.label()
+            )),
+            (Some(ez), None) if ez > 10.0 * p.tol => out.push_str(&format!(
+                " At k = {}, tol {:.0e} ({}) the error {ez:.1e} is {:.0}x the tolerance.",
+                p.k,
+                p.tol,
+                p.form.label(),
+                ez / p.tol
+            )),
+            _ => {}
+        }
+    }
+    out
 }

@@ -72,8 +72,7 @@ pub fn compute(study: &Study, options: &StudyOptions) -> Result<StiffnessSpeed, 
     let load = study.load_lb();
     let crit = study.critical_rpm;
     let max_rpm = options.stiffness_max_critical * crit;
-    let n = options.stiffness_speeds;
-    let rpm: Vec<f64> = (0..n).map(|i| max_rpm * i as f64 / (n - 1) as f64).collect();
+    let rpm = speed_grid(crit, max_rpm, options.stiffness_speeds);
     let stiffness = |method: Method, r: f64| -> Option<f64> {
         let solved = study
             .solve(method, r, load, &MethodOptions::DEFAULT)
@@ -97,7 +96,7 @@ pub fn compute(study: &Study, options: &StudyOptions) -> Result<StiffnessSpeed, 
         eq15_zero_rpm: eq15_zeros_rpm.iter().copied().find(|&z| z > above),
         eq15_zeros_rpm,
         eq15_within,
-        resonances: resonances(study, max_rpm, 4 * n)?,
+        resonances: resonances(study, max_rpm, 4 * options.stiffness_speeds)?,
         rpm,
         ring_series_lb_per_in: ring_series,
         ring_closed_lb_per_in: ring_closed,
@@ -106,6 +105,18 @@ pub fn compute(study: &Study, options: &StudyOptions) -> Result<StiffnessSpeed, 
         critical_rpm: crit,
         ring_first_nonpositive_rpm,
     })
+}
+
+/// `n` speeds from rest to `max_rpm`: a fifth of them evenly up to `0.85 crit`, the rest evenly
+/// from there, where the curves change fast (the critical speed, Eq. 15's zero, the
+/// resonances).
+pub fn speed_grid(crit: f64, max_rpm: f64, n: usize) -> Vec<f64> {
+    let knee = 0.85 * crit.min(max_rpm);
+    let n1 = (n / 5).max(2);
+    let n2 = n.saturating_sub(n1).max(2);
+    let mut v: Vec<f64> = (0..n1).map(|i| knee * i as f64 / n1 as f64).collect();
+    v.extend((0..n2).map(|i| knee + (max_rpm - knee) * i as f64 / (n2 - 1) as f64));
+    v
 }
 
 /// Eq. 15's load-point deflection at `rpm`, in (`None` where it is not defined).
@@ -155,21 +166,26 @@ fn excess(study: &Study, rpm: f64) -> Option<f64> {
 
 /// The band around the speeds where `|Eq. 15 / ring - 1| <= TRUST_TOLERANCE`, ends bisected.
 fn trust_band(study: &Study, rpm: &[f64]) -> Result<Option<SpeedBand>, StudyError> {
-    let inside = |r: f64| excess(study, r).is_some_and(|e| e.abs() <= TRUST_TOLERANCE);
-    let ok: Vec<f64> = rpm.iter().copied().filter(|&r| r > 0.0 && inside(r)).collect();
+    let inside = |r: f64| r > 0.0 && excess(study, r).is_some_and(|e| e.abs() <= TRUST_TOLERANCE);
+    let ok: Vec<usize> = (0..rpm.len()).filter(|&i| inside(rpm[i])).collect();
     let (Some(&first), Some(&last)) = (ok.first(), ok.last()) else {
         return Ok(None);
     };
-    let step = rpm.get(1).copied().unwrap_or(1.0);
     let g = |r: f64| -> Result<f64, StudyError> {
         Ok(excess(study, r).map_or(f64::INFINITY, |e| e.abs() - TRUST_TOLERANCE))
     };
-    let lo = if first - step > 0.0 {
-        bisect(g, first - step, first)?
+    let below = if first > 0 && rpm[first - 1] > 0.0 {
+        rpm[first - 1]
     } else {
-        bisect(g, first * 1e-3, first)?
+        rpm[first] * 1e-3
     };
-    let hi = bisect(g, last, (last + step).min(study.critical_rpm * (1.0 - 1e-9)))?;
+    let lo = bisect(g, below, rpm[first])?;
+    let above = rpm
+        .get(last + 1)
+        .copied()
+        .unwrap_or(rpm[last])
+        .min(study.critical_rpm * (1.0 - 1e-9));
+    let hi = bisect(g, rpm[last], above)?;
     Ok(Some(SpeedBand {
         tolerance: TRUST_TOLERANCE,
         from_rpm: lo,
