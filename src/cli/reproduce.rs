@@ -2,7 +2,7 @@
 //! summary and writes every figure, `results.json` and `report.html` into `--out DIR`.
 
 use crate::cli::error::CliError;
-use crate::study::{run_study, summary, write_outputs, StudyError, StudyOptions};
+use crate::study::{run_study, summary, write_figures, write_outputs, StudyError, StudyOptions};
 use shell::{Load, Model, Ring, Speed};
 use std::io::Write;
 use std::path::PathBuf;
@@ -20,6 +20,9 @@ pub struct ReproduceArgs {
     /// A coarser study (fewer speeds, loads, grid cells and work-precision points).
     #[arg(long)]
     pub quick: bool,
+    /// Write the figures (SVG) only, not results.json and report.html (for `docs/figures`).
+    #[arg(long)]
+    pub figures_only: bool,
 }
 
 impl ReproduceArgs {
@@ -29,6 +32,7 @@ impl ReproduceArgs {
             out: PathBuf::from("out"),
             json: false,
             quick: false,
+            figures_only: false,
         }
     }
 }
@@ -55,7 +59,12 @@ pub fn run_on(model: &Model, a: &ReproduceArgs, out: &mut dyn Write) -> Result<(
     };
     let start = std::time::Instant::now();
     let results = run_study(model, &options).map_err(study)?;
-    let written = write_outputs(&results, &a.out).map_err(study)?;
+    let written = if a.figures_only {
+        write_figures(&results, &a.out)
+    } else {
+        write_outputs(&results, &a.out)
+    }
+    .map_err(study)?;
     if a.json {
         serde_json::to_writer(&mut *out, &summary::json(&results, &a.out, &written.files))?;
         writeln!(out)?;
@@ -63,11 +72,15 @@ pub fn run_on(model: &Model, a: &ReproduceArgs, out: &mut dyn Write) -> Result<(
     }
     out.write_all(summary::text(&results).as_bytes())?;
     let svgs = written.files.iter().filter(|f| f.ends_with(".svg")).count();
+    let d = a.out.display();
+    let others = if a.figures_only {
+        String::new()
+    } else {
+        format!("{d}/report.html, {d}/results.json and ")
+    };
     writeln!(
         out,
-        "wrote {}/report.html, {}/results.json and {svgs} figures (SVG) in {:.2} s",
-        a.out.display(),
-        a.out.display(),
+        "wrote {others}{svgs} figures (SVG) to {d}/ in {:.2} s",
         start.elapsed().as_secs_f64()
     )?;
     Ok(())

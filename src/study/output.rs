@@ -33,6 +33,20 @@ pub fn write_outputs(results: &StudyResults, dir: &Path) -> Result<Written, Stud
         ("results.json".into(), serde_json::to_string_pretty(results)? + "\n"),
     ];
     files.extend(figures.into_iter().map(|(_, f)| (f.file, f.svg)));
+    write_all_or_nothing(files, dir)
+}
+
+/// As [`write_outputs`], the figures (SVG) only: what `docs/figures/` keeps
+/// (`ringstiff reproduce --figures-only --out docs/figures`).
+///
+/// # Errors
+/// As [`write_outputs`].
+pub fn write_figures(results: &StudyResults, dir: &Path) -> Result<Written, StudyError> {
+    let files = plots::all(results)?.into_iter().map(|(_, f)| (f.file, f.svg)).collect();
+    write_all_or_nothing(files, dir)
+}
+
+fn write_all_or_nothing(files: Vec<(String, String)>, dir: &Path) -> Result<Written, StudyError> {
     let bad = |reason: String| StudyError::OutputPath { path: dir.to_path_buf(), reason };
     if dir.exists() && !dir.is_dir() {
         return Err(bad("exists and is not a directory".into()));

@@ -84,3 +84,25 @@ pub fn bisect(
     }
     Ok(0.5 * (lo + hi))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bisection_pins_a_sign_change() {
+        let r = bisect(|x| Ok(x * x - 2.0), 0.0, 2.0).unwrap();
+        assert!((r - 2f64.sqrt()).abs() < 1e-11, "{r}");
+    }
+
+    #[test]
+    fn the_paper_ring_resonates_first_in_n_6_just_past_critical() {
+        let model = crate::cli::reproduce::preset_model();
+        let study = Study::new(&model).unwrap();
+        let r = resonances(&study, 3100.0, 400).unwrap();
+        assert_eq!(r.iter().map(|r| r.n).collect::<Vec<_>>(), [6, 7]);
+        assert!(r[0].rpm > study.critical_rpm && r[0].rpm < 3040.0, "{r:?}");
+        let c = study.coefficients(r[0].rpm, -1.0).unwrap();
+        assert!(c.modal_stiffness(6.0).abs() < 1e-6 * c.a2, "D(6) vanishes there");
+    }
+}

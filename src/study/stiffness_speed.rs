@@ -192,3 +192,17 @@ fn trust_band(study: &Study, rpm: &[f64]) -> Result<Option<SpeedBand>, StudyErro
         to_rpm: hi,
     }))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::speed_grid;
+
+    #[test]
+    fn the_speed_grid_runs_from_rest_to_the_end_and_is_finer_near_critical() {
+        let g = speed_grid(3000.0, 3300.0, 100);
+        assert_eq!(g.len(), 100);
+        assert_eq!((g[0], g[99]), (0.0, 3300.0));
+        assert!(g.windows(2).all(|w| w[1] > w[0]));
+        assert!(g[99] - g[98] < g[1] - g[0]);
+    }
+}
