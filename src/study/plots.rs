@@ -407,24 +407,30 @@ fn work_precision(w: &WorkPrecision, coupled: bool) -> Result<NamedFigure, Figur
             w.repeats,
             tols.join(", "),
             findings(w, method)
+                .iter()
+                .map(|f| format!(" {f}"))
+                .collect::<String>()
         ),
     })
 }
 
-/// The points of `method` where the solver failed or its error exceeds 10x the tolerance.
-pub fn findings(w: &WorkPrecision, method: Method) -> String {
-    let mut out = String::new();
+/// The points of `method` where the solver failed or its error exceeds 10x the tolerance, one
+/// sentence each.
+pub fn findings(w: &WorkPrecision, method: Method) -> Vec<String> {
+    let mut out = Vec::new();
     for p in w.points.iter().filter(|p| p.form.method == method) {
         match (p.error_z, &p.error) {
-            (_, Some(e)) => out.push_str(&format!(
-                " Failed at k = {}, tol {:.0e} ({}): {e}.",
-                p.k, p.tol, p.form.label()
+            (_, Some(e)) => out.push(format!(
+                "{}, k = {}, tol {:.0e}: failed: {e}.",
+                p.form.label(),
+                p.k,
+                p.tol
             )),
-            (Some(ez), None) if ez > 10.0 * p.tol => out.push_str(&format!(
-                " At k = {}, tol {:.0e} ({}) the error {ez:.1e} is {:.0}x the tolerance.",
+            (Some(ez), None) if ez > 10.0 * p.tol => out.push(format!(
+                "{}, k = {}, tol {:.0e}: the error off the mesh, {ez:.1e}, is {:.0}x the tolerance.",
+                p.form.label(),
                 p.k,
                 p.tol,
-                p.form.label(),
                 ez / p.tol
             )),
             _ => {}

@@ -165,9 +165,8 @@ pub fn text(r: &StudyResults) -> String {
     o.push_str(&t.render());
     o.push_str(&format!("(all {} points in results.json and the report)\n", w.points.len()));
     for m in [crate::methods::Method::CollocRing, crate::methods::Method::CollocCoupled] {
-        let f = super::plots::findings(w, m);
-        if !f.is_empty() {
-            o.push_str(&format!("findings:{f}\n"));
+        for f in super::plots::findings(w, m) {
+            o.push_str(&format!("  finding: {f}\n"));
         }
     }
     o.push_str(&format!("computed in {:.2} s\n", r.compute_seconds));
