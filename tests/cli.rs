@@ -13,10 +13,19 @@ fn no_arguments_runs_reproduce_into_out() {
         .current_dir(tmp.path())
         .output()
         .expect("the binary runs");
-    let (out, err) = (String::from_utf8(o.stdout).unwrap(), String::from_utf8(o.stderr).unwrap());
+    let (out, err) = (
+        String::from_utf8(o.stdout).unwrap(),
+        String::from_utf8(o.stderr).unwrap(),
+    );
     assert!(o.status.success(), "{err}");
-    assert!(out.contains("ringstiff reproduce") && out.contains("400"), "{out}");
-    assert!(out.contains("stops being usable") && !out.contains("NaN"), "{out}");
+    assert!(
+        out.contains("ringstiff reproduce") && out.contains("400"),
+        "{out}"
+    );
+    assert!(
+        out.contains("stops being usable") && !out.contains("NaN"),
+        "{out}"
+    );
     for f in ["report.html", "results.json", "stiffness_speed.svg"] {
         assert!(tmp.path().join("out").join(f).is_file(), "{f}");
     }

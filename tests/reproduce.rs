@@ -70,53 +70,107 @@ fn the_study_writes_every_file_and_the_json_has_units() {
     }
     let mut listed = written.files.clone();
     listed.sort();
-    assert_eq!(listed, files, "write_outputs lists what it wrote, and nothing else is there");
+    assert_eq!(
+        listed, files,
+        "write_outputs lists what it wrote, and nothing else is there"
+    );
     // Nothing left beside the output.
     assert_eq!(files_in(tmp.path()), ["out"]);
     for f in &files {
         let text = std::fs::read_to_string(out.join(f)).unwrap();
         let non_finite = ["NaN", ">inf", "-inf", " inf ", "\"inf"];
-        assert!(!non_finite.iter().any(|n| text.contains(n)), "{f} has a non-finite number");
+        assert!(
+            !non_finite.iter().any(|n| text.contains(n)),
+            "{f} has a non-finite number"
+        );
         if f.ends_with(".svg") {
-            assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"), "{f}");
+            assert!(
+                text.starts_with("<svg") && text.trim_end().ends_with("</svg>"),
+                "{f}"
+            );
         }
     }
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
-    assert_eq!(html.matches("<svg").count(), files.iter().filter(|f| f.ends_with(".svg")).count());
-    for heading in ["Load against deflection", "around the ring", "stiffness against speed", "Work-precision"] {
+    assert_eq!(
+        html.matches("<svg").count(),
+        files.iter().filter(|f| f.ends_with(".svg")).count()
+    );
+    for heading in [
+        "Load against deflection",
+        "around the ring",
+        "stiffness against speed",
+        "Work-precision",
+    ] {
         assert!(html.contains(heading), "{heading}");
     }
 
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap())
-        .unwrap();
-    for suffix in ["_in", "_mm", "_lb", "_n", "_lb_per_in", "_n_per_m", "_deg", "_lb_in3"] {
+    let v: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    for suffix in [
+        "_in",
+        "_mm",
+        "_lb",
+        "_n",
+        "_lb_per_in",
+        "_n_per_m",
+        "_deg",
+        "_lb_in3",
+    ] {
         assert!(v["units"][suffix].is_string(), "units.{suffix}");
     }
     assert!(v["model"]["critical_rpm"].as_f64().unwrap() > 3000.0);
     assert!(v["model"]["ring"]["inch_pound"]["radius_in"].as_f64() == Some(3.875));
     let at400 = &v["load_deflection"][1];
     assert_eq!(at400["rpm"], 400.0);
-    for key in ["deflection_per_lb_in", "deflection_per_n_mm", "stiffness_lb_per_in", "stiffness_n_per_m"] {
+    for key in [
+        "deflection_per_lb_in",
+        "deflection_per_n_mm",
+        "stiffness_lb_per_in",
+        "stiffness_n_per_m",
+    ] {
         assert!(at400["curves"][0][key].is_number(), "{key}");
     }
     let p = &at400["curves"][0]["points"][1];
-    for key in ["load_lb", "load_n", "deflection_in", "deflection_mm", "closure_gap_in"] {
+    for key in [
+        "load_lb",
+        "load_n",
+        "deflection_in",
+        "deflection_mm",
+        "closure_gap_in",
+    ] {
         assert!(p[key].is_number(), "{key}");
     }
     // The collocation curves carry the solver's diagnostics whole.
     let dodge = &at400["curves"][1];
     assert_eq!(dodge["method"], "colloc-dodge");
-    assert!(dodge["diagnostics"][0]["solver"]["intervals"].as_u64().unwrap() > 0);
+    assert!(
+        dodge["diagnostics"][0]["solver"]["intervals"]
+            .as_u64()
+            .unwrap()
+            > 0
+    );
     assert!(dodge["diagnostics"][0]["solver"]["condition_estimate"].is_number());
     assert_eq!(at400["measured"].as_array().unwrap().len(), 9);
     // At rest Eq. 15 is not defined and says who answers instead.
     let rest = &v["load_deflection"][0];
     assert!(rest["curves"][0]["method"].is_null());
-    assert!(rest["curves"][0]["note"].as_str().unwrap().contains("ring-series"));
+    assert!(rest["curves"][0]["note"]
+        .as_str()
+        .unwrap()
+        .contains("ring-series"));
     assert_eq!(rest["curves"][2]["method"], "ring-series");
     assert_eq!(rest["curves"][3]["method"], "colloc-coupled");
-    for key in ["eq15_zero_rpm", "critical_rpm", "rpm", "ring_series_lb_per_in", "resonances"] {
-        assert!(!v["stiffness_speed"][key].is_null(), "stiffness_speed.{key}");
+    for key in [
+        "eq15_zero_rpm",
+        "critical_rpm",
+        "rpm",
+        "ring_series_lb_per_in",
+        "resonances",
+    ] {
+        assert!(
+            !v["stiffness_speed"][key].is_null(),
+            "stiffness_speed.{key}"
+        );
     }
     assert!(v["around_ring"][1]["eq15"]["closure_gap_in"].is_number());
     assert!(v["ratio_map"]["foundation_lb_in3"].is_array());
@@ -151,36 +205,63 @@ fn the_numbers_are_the_methods_numbers() {
         if let (Some(a), Some(b)) = (per(Role::Eq15), per(Role::DodgeCollocation)) {
             assert!((a - b).abs() < 1e-8 * a.abs(), "{} rpm: {a} vs {b}", s.rpm);
         }
-        let (a, b) = (per(Role::RingClosedForm).unwrap(), per(Role::RingCollocation).unwrap());
+        let (a, b) = (
+            per(Role::RingClosedForm).unwrap(),
+            per(Role::RingCollocation).unwrap(),
+        );
         assert!((a - b).abs() < 1e-8 * a.abs(), "{} rpm: {a} vs {b}", s.rpm);
     }
     // Table 1's speed, against `ringstiff table1`'s numbers (docs/MATH.md section 8).
     let t1 = ringstiff::cli::table1::table1().unwrap();
     let at400 = r.at_speed(400.0).unwrap();
-    let ring = at400.curve(Role::RingClosedForm).unwrap().deflection_per_lb_in.unwrap();
-    let eq15 = at400.curve(Role::Eq15).unwrap().deflection_per_lb_in.unwrap();
+    let ring = at400
+        .curve(Role::RingClosedForm)
+        .unwrap()
+        .deflection_per_lb_in
+        .unwrap();
+    let eq15 = at400
+        .curve(Role::Eq15)
+        .unwrap()
+        .deflection_per_lb_in
+        .unwrap();
     assert!((ring - t1.ring_closed_in_per_lb).abs() < 1e-14, "{ring}");
     assert!((eq15 - t1.eq15_in_per_lb).abs() < 1e-14, "{eq15}");
     assert_eq!(format!("{ring:.5} {eq15:.5}"), "0.01938 0.02074");
     // The closure gap of Eq. 15 around the ring is the method's own.
     let around = r.around_ring.iter().find(|a| a.rpm == 400.0).unwrap();
-    let eq = solve_method(Method::Eq15, &coefficients(400.0, -1.0), &MethodOptions::DEFAULT).unwrap();
+    let eq = solve_method(
+        Method::Eq15,
+        &coefficients(400.0, -1.0),
+        &MethodOptions::DEFAULT,
+    )
+    .unwrap();
     let gap = 3.875 * eq.response().closure_gap();
     // (The study builds the groups at each speed from the ones at rest, the test from the
     // model: they may differ in the last bit.)
     let study_gap = around.eq15.as_ref().unwrap().closure_gap_in;
-    assert!((study_gap - gap).abs() < 1e-14 * gap.abs(), "{study_gap} vs {gap}");
+    assert!(
+        (study_gap - gap).abs() < 1e-14 * gap.abs(),
+        "{study_gap} vs {gap}"
+    );
     let v = &around.eq15.as_ref().unwrap().v_in;
-    assert!((v[v.len() - 1] - v[0] - gap).abs() < 1e-12, "v jumps by the gap at 180 deg");
+    assert!(
+        (v[v.len() - 1] - v[0] - gap).abs() < 1e-12,
+        "v jumps by the gap at 180 deg"
+    );
     assert!(around.ring.closure_gap_in.abs() < 1e-12);
 }
 
 #[test]
 fn eq15s_zero_crossing_and_the_resonances_are_bracketed() {
     let s = &quick().stiffness_speed;
-    let z = s.eq15_zero_rpm.expect("Eq. 15's deflection passes through zero below critical");
+    let z = s
+        .eq15_zero_rpm
+        .expect("Eq. 15's deflection passes through zero below critical");
     assert!(z > 2900.0 && z < s.critical_rpm, "{z}");
-    let (below, above) = (deflection_in(Method::Eq15, z - 0.01, -1.0), deflection_in(Method::Eq15, z + 0.01, -1.0));
+    let (below, above) = (
+        deflection_in(Method::Eq15, z - 0.01, -1.0),
+        deflection_in(Method::Eq15, z + 0.01, -1.0),
+    );
     assert!(below < 0.0 && above > 0.0, "{below} {above}");
     // The ring's stiffness is positive up to the first resonance, and each resonance is a sign
     // change of D(n).
@@ -189,10 +270,16 @@ fn eq15s_zero_crossing_and_the_resonances_are_bracketed() {
     assert!(deflection_in(Method::RingSeries, first.rpm - 1.0, -1.0) < 0.0);
     for r in &s.resonances {
         let d = |rpm| coefficients(rpm, -1.0).modal_stiffness(f64::from(r.n));
-        assert!(d(r.rpm - 0.01).signum() != d(r.rpm + 0.01).signum(), "{r:?}");
+        assert!(
+            d(r.rpm - 0.01).signum() != d(r.rpm + 0.01).signum(),
+            "{r:?}"
+        );
     }
     let band = s.eq15_within.unwrap();
-    assert!(band.from_rpm < 400.0 && band.to_rpm > 1600.0 && band.to_rpm < z, "{band:?}");
+    assert!(
+        band.from_rpm < 400.0 && band.to_rpm > 1600.0 && band.to_rpm < z,
+        "{band:?}"
+    );
 }
 
 #[test]
@@ -217,10 +304,17 @@ fn an_existing_directory_keeps_other_files_and_gets_whole_new_ones() {
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     std::fs::write(out.join("results.json"), "old").unwrap();
     write_outputs(quick(), &out).unwrap();
-    assert_eq!(std::fs::read_to_string(out.join("notes.txt")).unwrap(), "mine");
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
     let json = std::fs::read_to_string(out.join("results.json")).unwrap();
     assert!(serde_json::from_str::<Value>(&json).is_ok());
-    assert_eq!(files_in(tmp.path()), ["figs"], "no scratch directory is left");
+    assert_eq!(
+        files_in(tmp.path()),
+        ["figs"],
+        "no scratch directory is left"
+    );
 }
 
 #[test]
@@ -228,9 +322,25 @@ fn bad_options_are_refused_before_anything_runs() {
     let mut o = StudyOptions::quick();
     o.work_precision.tols = vec![0.0];
     let e = run_study(&preset_model(), &o).unwrap_err();
-    assert!(matches!(e, StudyError::Option { name: "work_precision.tols", .. }), "{e}");
-    let zero = Model::new(shell::Ring::dodge1965(), Speed::ZERO, Load::from_lb(0.0).unwrap());
-    assert!(matches!(run_study(&zero, &StudyOptions::quick()), Err(StudyError::ZeroLoad)));
+    assert!(
+        matches!(
+            e,
+            StudyError::Option {
+                name: "work_precision.tols",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    let zero = Model::new(
+        shell::Ring::dodge1965(),
+        Speed::ZERO,
+        Load::from_lb(0.0).unwrap(),
+    );
+    assert!(matches!(
+        run_study(&zero, &StudyOptions::quick()),
+        Err(StudyError::ZeroLoad)
+    ));
 }
 
 #[test]
@@ -240,18 +350,35 @@ fn the_command_prints_a_summary_and_a_bad_out_exits_with_one_line() {
     let o = out.to_str().unwrap();
     let (code, stdout, err) = cli_support::run(&["reproduce", "--quick", "--out", o]);
     assert_eq!(code, 0, "{err}");
-    for want in ["first critical speed 3031.5 rpm", "0.01938", "0.02074", "stops being usable", "report.html"] {
+    for want in [
+        "first critical speed 3031.5 rpm",
+        "0.01938",
+        "0.02074",
+        "stops being usable",
+        "report.html",
+    ] {
         assert!(stdout.contains(want), "{want}: {stdout}");
     }
     let v = cli_support::json(&["reproduce", "--quick", "--json", "--out", o]);
     assert!(v["eq15_zero_rpm"].as_f64().unwrap() > 2900.0);
-    assert!(v["files"].as_array().unwrap().iter().any(|f| f == "report.html"));
+    assert!(v["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|f| f == "report.html"));
     let under_file = out.join("results.json").join("x");
-    let (code, stdout, err) =
-        cli_support::run(&["reproduce", "--quick", "--out", under_file.to_str().unwrap()]);
+    let (code, stdout, err) = cli_support::run(&[
+        "reproduce",
+        "--quick",
+        "--out",
+        under_file.to_str().unwrap(),
+    ]);
     assert_ne!(code, 0);
     assert!(stdout.is_empty());
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with("error: --out ") && err.contains("is not a directory"), "{err}");
+    assert!(
+        err.starts_with("error: --out ") && err.contains("is not a directory"),
+        "{err}"
+    );
     assert!(!err.contains("Os {") && !err.contains("kind:"), "{err}");
 }

@@ -122,7 +122,11 @@ impl StudyOptions {
                 constraint,
             })
         };
-        if let Some(&v) = self.speeds_rpm.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
+        if let Some(&v) = self
+            .speeds_rpm
+            .iter()
+            .find(|v| !(v.is_finite() && **v >= 0.0))
+        {
             return bad("speeds_rpm", v, "every speed must be finite and >= 0");
         }
         if let Some(&v) = self.loads_lb.iter().find(|v| !v.is_finite()) {
@@ -132,7 +136,11 @@ impl StudyOptions {
             return bad("ring_angles", self.ring_angles as f64, "must be >= 3");
         }
         if self.stiffness_speeds < 3 {
-            return bad("stiffness_speeds", self.stiffness_speeds as f64, "must be >= 3");
+            return bad(
+                "stiffness_speeds",
+                self.stiffness_speeds as f64,
+                "must be >= 3",
+            );
         }
         if !(self.stiffness_max_critical > 1.0 && self.stiffness_max_critical < 10.0) {
             return bad(

@@ -29,8 +29,14 @@ pub fn write_outputs(results: &StudyResults, dir: &Path) -> Result<Written, Stud
     let figures = plots::all(results)?;
     let text = summary::text(results);
     let mut files: Vec<(String, String)> = vec![
-        ("report.html".into(), super::report::html(results, &figures, &text)),
-        ("results.json".into(), serde_json::to_string_pretty(results)? + "\n"),
+        (
+            "report.html".into(),
+            super::report::html(results, &figures, &text),
+        ),
+        (
+            "results.json".into(),
+            serde_json::to_string_pretty(results)? + "\n",
+        ),
     ];
     files.extend(figures.into_iter().map(|(_, f)| (f.file, f.svg)));
     write_all_or_nothing(files, dir)
@@ -42,12 +48,18 @@ pub fn write_outputs(results: &StudyResults, dir: &Path) -> Result<Written, Stud
 /// # Errors
 /// As [`write_outputs`].
 pub fn write_figures(results: &StudyResults, dir: &Path) -> Result<Written, StudyError> {
-    let files = plots::all(results)?.into_iter().map(|(_, f)| (f.file, f.svg)).collect();
+    let files = plots::all(results)?
+        .into_iter()
+        .map(|(_, f)| (f.file, f.svg))
+        .collect();
     write_all_or_nothing(files, dir)
 }
 
 fn write_all_or_nothing(files: Vec<(String, String)>, dir: &Path) -> Result<Written, StudyError> {
-    let bad = |reason: String| StudyError::OutputPath { path: dir.to_path_buf(), reason };
+    let bad = |reason: String| StudyError::OutputPath {
+        path: dir.to_path_buf(),
+        reason,
+    };
     if dir.exists() && !dir.is_dir() {
         return Err(bad("exists and is not a directory".into()));
     }
@@ -92,5 +104,8 @@ fn write_all_or_nothing(files: Vec<(String, String)>, dir: &Path) -> Result<Writ
         let _ = std::fs::remove_dir_all(&scratch);
     }
     result?;
-    Ok(Written { dir: dir.to_path_buf(), files: files.into_iter().map(|(f, _)| f).collect() })
+    Ok(Written {
+        dir: dir.to_path_buf(),
+        files: files.into_iter().map(|(f, _)| f).collect(),
+    })
 }

@@ -11,8 +11,8 @@ use super::load_deflection::{Role, SpeedLoadDeflection};
 use super::results::StudyResults;
 use super::work_precision::WorkPrecision;
 use crate::figures::{
-    Axis, FigureError, HeatMap, LegendPosition, LineChart, LineStyle, Rgb, Scatter,
-    SecondaryAxis, Series, VerticalMarker,
+    Axis, FigureError, HeatMap, LegendPosition, LineChart, LineStyle, Rgb, Scatter, SecondaryAxis,
+    Series, VerticalMarker,
 };
 use crate::methods::Method;
 use shell::units::{M_PER_IN, N_PER_LBF};
@@ -60,7 +60,10 @@ pub fn all(results: &StudyResults) -> Result<Vec<(Part, NamedFigure)>, FigureErr
     out.push((Part::StiffnessSpeed, stiffness(results, true)?));
     out.push((Part::RatioMap, ratio_map(results)?));
     for coupled in [false, true] {
-        out.push((Part::WorkPrecision, work_precision(&results.work_precision, coupled)?));
+        out.push((
+            Part::WorkPrecision,
+            work_precision(&results.work_precision, coupled)?,
+        ));
     }
     Ok(out)
 }
@@ -71,9 +74,15 @@ fn rpm_name(rpm: f64) -> String {
 
 fn style(role: Role) -> LineStyle {
     match role {
-        Role::Eq15 => LineStyle { width: 4, ..LineStyle::palette(1) },
+        Role::Eq15 => LineStyle {
+            width: 4,
+            ..LineStyle::palette(1)
+        },
         Role::DodgeCollocation => LineStyle::palette(7).dashed(),
-        Role::RingClosedForm => LineStyle { width: 4, ..LineStyle::palette(0) },
+        Role::RingClosedForm => LineStyle {
+            width: 4,
+            ..LineStyle::palette(0)
+        },
         Role::RingCollocation => LineStyle::palette(5).dashed(),
     }
 }
@@ -92,7 +101,11 @@ fn load_deflection(s: &SpeedLoadDeflection) -> Result<NamedFigure, FigureError> 
         };
         series.push(Series {
             name,
-            points: c.points.iter().map(|p| (-p.deflection_in, -p.load_lb)).collect(),
+            points: c
+                .points
+                .iter()
+                .map(|p| (-p.deflection_in, -p.load_lb))
+                .collect(),
             style: style(c.role),
         });
     }
@@ -101,7 +114,11 @@ fn load_deflection(s: &SpeedLoadDeflection) -> Result<NamedFigure, FigureError> 
     } else {
         vec![Scatter {
             name: "Table 1, measured (Dodge 1965)".into(),
-            points: s.measured.iter().map(|m| (-m.deflection_in, -m.load_lb)).collect(),
+            points: s
+                .measured
+                .iter()
+                .map(|m| (-m.deflection_in, -m.load_lb))
+                .collect(),
             color: Rgb::BLACK,
         }]
     };
@@ -113,7 +130,10 @@ fn load_deflection(s: &SpeedLoadDeflection) -> Result<NamedFigure, FigureError> 
         title,
         x: Axis::linear("inward load-point deflection a0 (z(0) - z_p) [in]"),
         y: Axis::linear("inward load [lb]"),
-        y2: Some(SecondaryAxis { label: "inward load [N]".into(), factor: N_PER_LBF }),
+        y2: Some(SecondaryAxis {
+            label: "inward load [N]".into(),
+            factor: N_PER_LBF,
+        }),
         series,
         scatter,
         legend: LegendPosition::LowerRight,
@@ -139,16 +159,32 @@ fn load_deflection(s: &SpeedLoadDeflection) -> Result<NamedFigure, FigureError> 
     })
 }
 
-fn ring_series(a: &AroundRing, pick: impl Fn(&super::around_ring::RingCurve) -> &Vec<f64>) -> Vec<Series> {
+fn ring_series(
+    a: &AroundRing,
+    pick: impl Fn(&super::around_ring::RingCurve) -> &Vec<f64>,
+) -> Vec<Series> {
     let mut out = vec![Series {
         name: format!("complete ring ({})", a.ring.method),
-        points: a.theta_deg.iter().copied().zip(pick(&a.ring).iter().copied()).collect(),
-        style: LineStyle { width: 3, ..LineStyle::palette(0) },
+        points: a
+            .theta_deg
+            .iter()
+            .copied()
+            .zip(pick(&a.ring).iter().copied())
+            .collect(),
+        style: LineStyle {
+            width: 3,
+            ..LineStyle::palette(0)
+        },
     }];
     if let Some(e) = &a.eq15 {
         out.push(Series {
             name: format!("Eq. 15, v(180) - v(-180) = {:.3e} in", e.closure_gap_in),
-            points: a.theta_deg.iter().copied().zip(pick(e).iter().copied()).collect(),
+            points: a
+                .theta_deg
+                .iter()
+                .copied()
+                .zip(pick(e).iter().copied())
+                .collect(),
             style: LineStyle::palette(1).dashed(),
         });
     }
@@ -165,8 +201,14 @@ fn load_text(lb: f64) -> String {
 
 /// The axis fitted to every `v` of `a`, with room above the curves for the legend.
 fn headroom(axis: Axis, a: &AroundRing) -> Axis {
-    let all = a.ring.v_in.iter().chain(a.eq15.iter().flat_map(|e| e.v_in.iter()));
-    let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+    let all = a
+        .ring
+        .v_in
+        .iter()
+        .chain(a.eq15.iter().flat_map(|e| e.v_in.iter()));
+    let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+        (l.min(v), h.max(v))
+    });
     if lo < hi {
         let span = hi - lo;
         axis.with_range(lo - 0.04 * span, hi + 0.3 * span)
@@ -177,10 +219,17 @@ fn headroom(axis: Axis, a: &AroundRing) -> Axis {
 
 fn around_ring_w(a: &AroundRing) -> Result<NamedFigure, FigureError> {
     let chart = LineChart {
-        title: format!("Radial deflection around the ring at {:.0} rpm, {}", a.rpm, load_text(a.load_lb)),
+        title: format!(
+            "Radial deflection around the ring at {:.0} rpm, {}",
+            a.rpm,
+            load_text(a.load_lb)
+        ),
         x: Axis::linear("angle from the load theta [deg]").with_range(-180.0, 180.0),
         y: Axis::linear("radial w - w_p [in]"),
-        y2: Some(SecondaryAxis { label: "radial w - w_p [mm]".into(), factor: M_PER_IN * 1e3 }),
+        y2: Some(SecondaryAxis {
+            label: "radial w - w_p [mm]".into(),
+            factor: M_PER_IN * 1e3,
+        }),
         series: ring_series(a, |c| &c.w_minus_wp_in),
         legend: LegendPosition::LowerRight,
         ..LineChart::default()
@@ -202,10 +251,16 @@ fn around_ring_w(a: &AroundRing) -> Result<NamedFigure, FigureError> {
 
 fn around_ring_v(a: &AroundRing) -> Result<NamedFigure, FigureError> {
     let chart = LineChart {
-        title: format!("Tangential displacement around the ring at {:.0} rpm", a.rpm),
+        title: format!(
+            "Tangential displacement around the ring at {:.0} rpm",
+            a.rpm
+        ),
         x: Axis::linear("angle from the load theta [deg]").with_range(-180.0, 180.0),
         y: headroom(Axis::linear("tangential v [in]"), a),
-        y2: Some(SecondaryAxis { label: "tangential v [mm]".into(), factor: M_PER_IN * 1e3 }),
+        y2: Some(SecondaryAxis {
+            label: "tangential v [mm]".into(),
+            factor: M_PER_IN * 1e3,
+        }),
         series: ring_series(a, |c| &c.v_in),
         legend: LegendPosition::UpperLeft,
         ..LineChart::default()
@@ -233,7 +288,11 @@ fn around_ring_v(a: &AroundRing) -> Result<NamedFigure, FigureError> {
 fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureError> {
     let s = &results.stiffness_speed;
     let pts = |v: &[Option<f64>]| -> Vec<(f64, f64)> {
-        s.rpm.iter().zip(v).map(|(&r, y)| (r, y.unwrap_or(f64::NAN))).collect()
+        s.rpm
+            .iter()
+            .zip(v)
+            .map(|(&r, y)| (r, y.unwrap_or(f64::NAN)))
+            .collect()
     };
     // The y range follows the ring at rest, so that the poles (Eq. 15's zero, the ring's
     // zeros between resonances) do not flatten the curves.
@@ -245,18 +304,35 @@ fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureEr
         .copied()
         .unwrap_or(1.0)
         .abs();
-    let (x0, x1) = (if zoom { 0.85 * s.critical_rpm } else { 0.0 }, *s.rpm.last().unwrap_or(&1.0));
-    let (y0, y1) = if zoom { (-1.5 * at_rest, 1.5 * at_rest) } else { (-1.2 * at_rest, 2.4 * at_rest) };
+    let (x0, x1) = (
+        if zoom { 0.85 * s.critical_rpm } else { 0.0 },
+        *s.rpm.last().unwrap_or(&1.0),
+    );
+    let (y0, y1) = if zoom {
+        (-1.5 * at_rest, 1.5 * at_rest)
+    } else {
+        (-1.2 * at_rest, 2.4 * at_rest)
+    };
     let mut markers = vec![VerticalMarker {
         x: s.critical_rpm,
         label: format!("critical {:.1}", s.critical_rpm),
     }];
     if let Some(z) = s.eq15_zero_rpm {
-        markers.push(VerticalMarker { x: z, label: format!("Eq. 15 w(0) = 0: {z:.1}") });
+        markers.push(VerticalMarker {
+            x: z,
+            label: format!("Eq. 15 w(0) = 0: {z:.1}"),
+        });
     }
-    let shown: Vec<_> = s.resonances.iter().filter(|r| r.rpm >= x0 && r.rpm <= x1).collect();
+    let shown: Vec<_> = s
+        .resonances
+        .iter()
+        .filter(|r| r.rpm >= x0 && r.rpm <= x1)
+        .collect();
     for r in shown.iter().take(if zoom { 8 } else { 1 }) {
-        markers.push(VerticalMarker { x: r.rpm, label: format!("D({}) = 0", r.n) });
+        markers.push(VerticalMarker {
+            x: r.rpm,
+            label: format!("D({}) = 0", r.n),
+        });
     }
     markers.sort_by(|a, b| a.x.total_cmp(&b.x));
     let chart = LineChart {
@@ -265,7 +341,12 @@ fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureEr
         } else {
             "Dynamic stiffness against speed".into()
         },
-        x: Axis::linear(if zoom { "speed [rpm] (markers in rpm)" } else { "speed [rpm] (markers in rpm; all resonances in the next figure)" }).with_range(x0, x1),
+        x: Axis::linear(if zoom {
+            "speed [rpm] (markers in rpm)"
+        } else {
+            "speed [rpm] (markers in rpm; all resonances in the next figure)"
+        })
+        .with_range(x0, x1),
         y: Axis::linear("dynamic stiffness P / (a0 (z(0) - z_p)) [lb/in]").with_range(y0, y1),
         y2: Some(SecondaryAxis {
             label: "dynamic stiffness [N/m]".into(),
@@ -275,7 +356,10 @@ fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureEr
             Series {
                 name: "complete ring, series".into(),
                 points: pts(&s.ring_series_lb_per_in),
-                style: LineStyle { width: 3, ..LineStyle::palette(0) },
+                style: LineStyle {
+                    width: 3,
+                    ..LineStyle::palette(0)
+                },
             },
             Series {
                 name: "complete ring, closed form (below critical)".into(),
@@ -292,7 +376,8 @@ fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureEr
         legend: LegendPosition::LowerLeft,
         ..LineChart::default()
     };
-    let caption = format!(
+    let caption =
+        format!(
         "Dynamic stiffness against speed, {} lb load{}. The y range is clipped to {:.0}..{:.0} \
          lb/in: at {} Eq. 15's load-point deflection passes through zero and its stiffness \
          runs to infinity and turns negative (it does so near rest too, where Eq. 15 diverges); \
@@ -311,7 +396,11 @@ fn stiffness(results: &StudyResults, zoom: bool) -> Result<NamedFigure, FigureEr
             .join(", ")
     );
     Ok(NamedFigure {
-        file: if zoom { "stiffness_speed_near_critical.svg".into() } else { "stiffness_speed.svg".into() },
+        file: if zoom {
+            "stiffness_speed_near_critical.svg".into()
+        } else {
+            "stiffness_speed.svg".into()
+        },
         svg: chart.to_svg()?,
         caption,
     })
@@ -355,12 +444,19 @@ fn ratio_map(results: &StudyResults) -> Result<NamedFigure, FigureError> {
 }
 
 fn work_precision(w: &WorkPrecision, coupled: bool) -> Result<NamedFigure, FigureError> {
-    let method = if coupled { Method::CollocCoupled } else { Method::CollocRing };
+    let method = if coupled {
+        Method::CollocCoupled
+    } else {
+        Method::CollocRing
+    };
     let mut ks: Vec<usize> = w.points.iter().map(|p| p.k).collect();
     ks.sort_unstable();
     ks.dedup();
     let mut series = Vec::new();
-    for form in super::work_precision::Form::ALL.into_iter().filter(|f| f.method == method) {
+    for form in super::work_precision::Form::ALL
+        .into_iter()
+        .filter(|f| f.method == method)
+    {
         for &k in &ks {
             let mut pts: Vec<(f64, f64, f64)> = w
                 .points
@@ -372,7 +468,10 @@ fn work_precision(w: &WorkPrecision, coupled: bool) -> Result<NamedFigure, Figur
             let half = form.geometry == formulations::Geometry::HalfRing;
             let st = LineStyle::palette(k.saturating_sub(3));
             series.push(Series {
-                name: format!("k = {k}, {}", if half { "half ring" } else { "two regions" }),
+                name: format!(
+                    "k = {k}, {}",
+                    if half { "half ring" } else { "two regions" }
+                ),
                 points: pts.iter().map(|p| (p.1 * 1e6, p.2)).collect(),
                 style: if half { st.dashed() } else { st },
             });
@@ -394,7 +493,10 @@ fn work_precision(w: &WorkPrecision, coupled: bool) -> Result<NamedFigure, Figur
         t.iter().map(|t| format!("{t:.0e}")).collect()
     };
     Ok(NamedFigure {
-        file: format!("work_precision_{}.svg", if coupled { "eq5_coupled" } else { "eq6" }),
+        file: format!(
+            "work_precision_{}.svg",
+            if coupled { "eq5_coupled" } else { "eq6" }
+        ),
         svg: chart.to_svg()?,
         caption: format!(
             "Error against time for the {name} collocation of the complete ring at {:.0} rpm: \

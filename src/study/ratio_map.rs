@@ -64,7 +64,8 @@ fn row(model: &Model, rpm: &[f64]) -> Result<Vec<Option<f64>>, StudyError> {
     let opts = MethodOptions::DEFAULT;
     let mut out = Vec::with_capacity(rpm.len());
     for &r in rpm {
-        let c = Coefficients::new(&Model::new(model.ring, Speed::from_rpm(r)?, model.load).groups()?);
+        let c =
+            Coefficients::new(&Model::new(model.ring, Speed::from_rpm(r)?, model.load).groups()?);
         let eq15 = solve_method(Method::Eq15, &c, &opts).ok();
         let ring = solve_method(Method::RingClosed, &c, &opts).ok();
         out.push(match (eq15, ring) {

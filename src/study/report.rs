@@ -84,7 +84,10 @@ pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str)
         let rows = all_loads
             .iter()
             .map(|&l| {
-                let mut row = vec![format!("{l}"), format!("{:.3}", l * shell::units::N_PER_LBF)];
+                let mut row = vec![
+                    format!("{l}"),
+                    format!("{:.3}", l * shell::units::N_PER_LBF),
+                ];
                 for role in Role::ALL {
                     let c = s.curve(role);
                     let v = c.and_then(|c| c.points.iter().find(|p| p.load_lb == l));
@@ -119,7 +122,10 @@ pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str)
             rows,
         }));
     }
-    sections.push(Section { heading: "Load against deflection (Figs. 6-10)".into(), blocks });
+    sections.push(Section {
+        heading: "Load against deflection (Figs. 6-10)".into(),
+        blocks,
+    });
 
     // Around the ring.
     let mut blocks = vec![Block::Paragraph(
@@ -153,31 +159,59 @@ pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str)
                     format!("{:.5}", a.ring.w_minus_wp_in[last]),
                     f(e.map(|e| e.w_minus_wp_in[mid]), 5),
                     f(e.map(|e| e.w_minus_wp_in[last]), 5),
-                    e.map_or("not defined".into(), |e| format!("{:.4e}", e.closure_gap_in)),
-                    e.map_or("not defined".into(), |e| format!("{:.4e}", e.closure_gap_mm)),
+                    e.map_or("not defined".into(), |e| {
+                        format!("{:.4e}", e.closure_gap_in)
+                    }),
+                    e.map_or("not defined".into(), |e| {
+                        format!("{:.4e}", e.closure_gap_mm)
+                    }),
                     format!("{:.1e}", a.ring.closure_gap_in),
                 ]
             })
             .collect(),
     }));
     blocks.extend(figures_of(figs, Part::AroundRing));
-    sections.push(Section { heading: "Deflection around the ring".into(), blocks });
+    sections.push(Section {
+        heading: "Deflection around the ring".into(),
+        blocks,
+    });
 
     // Stiffness.
     let s = &results.stiffness_speed;
-    let mut rows = vec![vec!["first critical speed".into(), format!("{:.2}", s.critical_rpm)]];
+    let mut rows = vec![vec![
+        "first critical speed".into(),
+        format!("{:.2}", s.critical_rpm),
+    ]];
     if let Some(z) = s.eq15_zero_rpm {
-        rows.push(vec!["Eq. 15 load-point deflection = 0 (stiffness changes sign)".into(), format!("{z:.2}")]);
+        rows.push(vec![
+            "Eq. 15 load-point deflection = 0 (stiffness changes sign)".into(),
+            format!("{z:.2}"),
+        ]);
     }
     if let Some(b) = s.eq15_within {
-        rows.push(vec![format!("Eq. 15 within {:.0}% of the ring: from", 100.0 * b.tolerance), format!("{:.2}", b.from_rpm)]);
-        rows.push(vec![format!("Eq. 15 within {:.0}% of the ring: to", 100.0 * b.tolerance), format!("{:.2}", b.to_rpm)]);
+        rows.push(vec![
+            format!(
+                "Eq. 15 within {:.0}% of the ring: from",
+                100.0 * b.tolerance
+            ),
+            format!("{:.2}", b.from_rpm),
+        ]);
+        rows.push(vec![
+            format!("Eq. 15 within {:.0}% of the ring: to", 100.0 * b.tolerance),
+            format!("{:.2}", b.to_rpm),
+        ]);
     }
     if let Some(r) = s.ring_first_nonpositive_rpm {
-        rows.push(vec!["first sampled speed with ring stiffness <= 0".into(), format!("{r:.2}")]);
+        rows.push(vec![
+            "first sampled speed with ring stiffness <= 0".into(),
+            format!("{r:.2}"),
+        ]);
     }
     for r in &s.resonances {
-        rows.push(vec![format!("resonance D({}) = 0", r.n), format!("{:.2}", r.rpm)]);
+        rows.push(vec![
+            format!("resonance D({}) = 0", r.n),
+            format!("{:.2}", r.rpm),
+        ]);
     }
     let blocks = {
         let mut b = vec![Block::Table(Table {
@@ -188,7 +222,10 @@ pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str)
         b.extend(figures_of(figs, Part::StiffnessSpeed));
         b
     };
-    sections.push(Section { heading: "Dynamic stiffness against speed".into(), blocks });
+    sections.push(Section {
+        heading: "Dynamic stiffness against speed".into(),
+        blocks,
+    });
 
     // Ratio map.
     sections.push(Section {
@@ -227,7 +264,10 @@ pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str)
             })
             .collect(),
     }));
-    sections.push(Section { heading: "Work-precision of the solver".into(), blocks });
+    sections.push(Section {
+        heading: "Work-precision of the solver".into(),
+        blocks,
+    });
 
     HtmlReport {
         title: "Dodge (1965), redone and extended: ringstiff reproduce".into(),

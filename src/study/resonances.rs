@@ -103,6 +103,9 @@ mod tests {
         assert_eq!(r.iter().map(|r| r.n).collect::<Vec<_>>(), [6, 7]);
         assert!(r[0].rpm > study.critical_rpm && r[0].rpm < 3040.0, "{r:?}");
         let c = study.coefficients(r[0].rpm, -1.0).unwrap();
-        assert!(c.modal_stiffness(6.0).abs() < 1e-6 * c.a2, "D(6) vanishes there");
+        assert!(
+            c.modal_stiffness(6.0).abs() < 1e-6 * c.a2,
+            "D(6) vanishes there"
+        );
     }
 }

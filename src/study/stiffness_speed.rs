@@ -74,14 +74,18 @@ pub fn compute(study: &Study, options: &StudyOptions) -> Result<StiffnessSpeed, 
     let max_rpm = options.stiffness_max_critical * crit;
     let rpm = speed_grid(crit, max_rpm, options.stiffness_speeds);
     let stiffness = |method: Method, r: f64| -> Option<f64> {
-        let solved = study
-            .solve(method, r, load, &MethodOptions::DEFAULT)
-            .ok()?;
+        let solved = study.solve(method, r, load, &MethodOptions::DEFAULT).ok()?;
         let s = load / study.deflection_in(solved.response());
         s.is_finite().then_some(s)
     };
-    let ring_series: Vec<Option<f64>> = rpm.iter().map(|&r| stiffness(Method::RingSeries, r)).collect();
-    let ring_closed: Vec<Option<f64>> = rpm.iter().map(|&r| stiffness(Method::RingClosed, r)).collect();
+    let ring_series: Vec<Option<f64>> = rpm
+        .iter()
+        .map(|&r| stiffness(Method::RingSeries, r))
+        .collect();
+    let ring_closed: Vec<Option<f64>> = rpm
+        .iter()
+        .map(|&r| stiffness(Method::RingClosed, r))
+        .collect();
     let eq15: Vec<Option<f64>> = rpm.iter().map(|&r| stiffness(Method::Eq15, r)).collect();
     let ring_first_nonpositive_rpm = rpm
         .iter()
@@ -131,7 +135,11 @@ fn eq15_deflection(study: &Study, rpm: f64) -> Option<f64> {
 /// `rpm`, refined by bisection).
 fn eq15_zeros(study: &Study, rpm: &[f64]) -> Result<Vec<f64>, StudyError> {
     let crit = study.critical_rpm;
-    let mut speeds: Vec<f64> = rpm.iter().copied().filter(|&r| r > 0.0 && r < crit).collect();
+    let mut speeds: Vec<f64> = rpm
+        .iter()
+        .copied()
+        .filter(|&r| r > 0.0 && r < crit)
+        .collect();
     speeds.push(crit * (1.0 - 1e-9));
     let mut prev: Option<(f64, f64)> = None;
     let mut zeros = Vec::new();
@@ -159,7 +167,12 @@ fn eq15_zeros(study: &Study, rpm: &[f64]) -> Result<Vec<f64>, StudyError> {
 /// `Eq. 15 / ring - 1` at `rpm`, both as load-point deflections.
 fn excess(study: &Study, rpm: f64) -> Option<f64> {
     let ring = study
-        .solve(Method::RingClosed, rpm, study.load_lb(), &MethodOptions::DEFAULT)
+        .solve(
+            Method::RingClosed,
+            rpm,
+            study.load_lb(),
+            &MethodOptions::DEFAULT,
+        )
         .ok()?;
     Some(eq15_deflection(study, rpm)? / study.deflection_in(ring.response()) - 1.0)
 }

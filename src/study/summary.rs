@@ -39,7 +39,12 @@ pub fn deflection_table(r: &StudyResults) -> TextTable {
             marked(Role::DodgeCollocation),
             marked(Role::RingClosedForm),
             marked(Role::RingCollocation),
-            opt(per(Role::Eq15).zip(per(Role::RingClosedForm)).map(|(a, b)| a / b), 4),
+            opt(
+                per(Role::Eq15)
+                    .zip(per(Role::RingClosedForm))
+                    .map(|(a, b)| a / b),
+                4,
+            ),
             opt(ring.and_then(|c| c.stiffness_lb_per_in), 2),
             opt(ring.and_then(|c| c.stiffness_n_per_m), 0),
             opt(s.curve(Role::Eq15).and_then(|c| c.stiffness_lb_per_in), 2),
@@ -78,7 +83,12 @@ pub fn text(r: &StudyResults) -> String {
             ));
         }
     }
-    if let Some(a) = r.around_ring.iter().find(|a| a.rpm == 400.0).or(r.around_ring.get(1)) {
+    if let Some(a) = r
+        .around_ring
+        .iter()
+        .find(|a| a.rpm == 400.0)
+        .or(r.around_ring.get(1))
+    {
         if let Some(e) = &a.eq15 {
             o.push_str(&format!(
                 "closure gap at {:.0} rpm: Eq. 15's v jumps by a0 * gap = {:.3e} in ({:.3} mm) at 180 deg; \
@@ -145,7 +155,15 @@ pub fn text(r: &StudyResults) -> String {
         w.closed_form_vs_40_digit
             .map_or(String::new(), |e| format!(", which is {e:.1e} from the 40-digit reference"))
     ));
-    let mut t = TextTable::new(["form", "k", "tol", "error of z", "error of psi", "intervals", "time [us]"]);
+    let mut t = TextTable::new([
+        "form",
+        "k",
+        "tol",
+        "error of z",
+        "error of psi",
+        "intervals",
+        "time [us]",
+    ]);
     for p in &w.points {
         let tol_max = w.points.iter().map(|q| q.tol).fold(f64::INFINITY, f64::min);
         let k_max = w.points.iter().map(|q| q.k).max().unwrap_or(7);
@@ -158,13 +176,21 @@ pub fn text(r: &StudyResults) -> String {
             format!("{:.0e}", p.tol),
             p.error_z.map_or("failed".into(), |e| format!("{e:.1e}")),
             p.error_psi.map_or("failed".into(), |e| format!("{e:.1e}")),
-            p.diagnostics.as_ref().map_or("-".into(), |d| d.solver.intervals.to_string()),
+            p.diagnostics
+                .as_ref()
+                .map_or("-".into(), |d| d.solver.intervals.to_string()),
             p.seconds.map_or("-".into(), |s| format!("{:.1}", s * 1e6)),
         ]);
     }
     o.push_str(&t.render());
-    o.push_str(&format!("(all {} points in results.json and the report)\n", w.points.len()));
-    for m in [crate::methods::Method::CollocRing, crate::methods::Method::CollocCoupled] {
+    o.push_str(&format!(
+        "(all {} points in results.json and the report)\n",
+        w.points.len()
+    ));
+    for m in [
+        crate::methods::Method::CollocRing,
+        crate::methods::Method::CollocCoupled,
+    ] {
         for f in super::plots::findings(w, m) {
             o.push_str(&format!("  finding: {f}\n"));
         }

@@ -66,13 +66,21 @@ impl WorkPrecisionOptions {
             return bad("work_precision.ks", k as f64, "every k must be 1..=7");
         }
         if let Some(&t) = self.tols.iter().find(|t| !(**t >= 1e-14 && **t < 1.0)) {
-            return bad("work_precision.tols", t, "every tolerance must be 1e-14 <= tol < 1");
+            return bad(
+                "work_precision.tols",
+                t,
+                "every tolerance must be 1e-14 <= tol < 1",
+            );
         }
         if self.repeats == 0 {
             return bad("work_precision.repeats", 0.0, "must be >= 1");
         }
         if !(self.rpm > 0.0 && self.rpm.is_finite()) {
-            return bad("work_precision.rpm", self.rpm, "must be finite and > 0 (Eq. 6 is not defined at rest)");
+            return bad(
+                "work_precision.rpm",
+                self.rpm,
+                "must be finite and > 0 (Eq. 6 is not defined at rest)",
+            );
         }
         Ok(())
     }
@@ -90,16 +98,36 @@ pub struct Form {
 impl Form {
     /// The four forms.
     pub const ALL: [Form; 4] = [
-        Form { method: Method::CollocRing, geometry: Geometry::TwoRegion },
-        Form { method: Method::CollocRing, geometry: Geometry::HalfRing },
-        Form { method: Method::CollocCoupled, geometry: Geometry::TwoRegion },
-        Form { method: Method::CollocCoupled, geometry: Geometry::HalfRing },
+        Form {
+            method: Method::CollocRing,
+            geometry: Geometry::TwoRegion,
+        },
+        Form {
+            method: Method::CollocRing,
+            geometry: Geometry::HalfRing,
+        },
+        Form {
+            method: Method::CollocCoupled,
+            geometry: Geometry::TwoRegion,
+        },
+        Form {
+            method: Method::CollocCoupled,
+            geometry: Geometry::HalfRing,
+        },
     ];
 
     /// `Eq. 6, two regions`, ...
     pub fn label(self) -> String {
-        let eq = if self.method == Method::CollocRing { "Eq. 6" } else { "Eq. 5 (coupled)" };
-        let g = if self.geometry == Geometry::HalfRing { "half ring" } else { "two regions" };
+        let eq = if self.method == Method::CollocRing {
+            "Eq. 6"
+        } else {
+            "Eq. 5 (coupled)"
+        };
+        let g = if self.geometry == Geometry::HalfRing {
+            "half ring"
+        } else {
+            "two regions"
+        };
         format!("{eq}, {g}")
     }
 }
