@@ -89,7 +89,7 @@ impl StudyOptions {
     pub fn paper() -> Self {
         Self {
             speeds_rpm: vec![0.0, 400.0, 800.0, 1200.0, 1600.0],
-            loads_lb: (0..=9).map(|i| -f64::from(i)).collect(),
+            loads_lb: (0..=9).map(|i| -f64::from(i) + 0.0).collect(),
             ring_angles: 241,
             stiffness_speeds: 1101,
             stiffness_max_critical: 1.1,

@@ -434,7 +434,11 @@ fn ratio_map(results: &StudyResults) -> Result<NamedFigure, FigureError> {
              foundation modulus ({:.3}..{:.0} lb/in^3, log scale; the paper's is {:.0}), {} lb. \
              White contours at 1.02, 1.05, 1.1, 1.2; colours clipped to 0.9..1.3. Grey: Eq. 15 \
              not defined (at or past that ring's first critical speed). Eq. 15 can be trusted \
-             where the ratio is close to 1: stiff foundations, moderate speeds.",
+             where the ratio is close to 1: stiff foundations, moderate speeds. Near rest Eq. \
+             14b's long wave C1 ~ sin(pi b2) / b1^2 dominates Eq. 15, so the ratio leaves 1 there \
+             and flips across the foundation moduli where b2 is an integer (b2 = 3, 4, 5 near \
+             6, 19 and 50 lb/in^3); near each ring's critical speed Eq. 15's deflection passes \
+             through zero (dark, then bright, just left of the grey).",
             m.foundation_lb_in3.first().copied().unwrap_or(0.0),
             m.foundation_lb_in3.last().copied().unwrap_or(0.0),
             results.model.ring.inch_pound.foundation_lb_in3,

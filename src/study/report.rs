@@ -10,6 +10,15 @@ fn f(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(|| "not defined".to_string(), |x| format!("{x:.digits$}"))
 }
 
+/// `v`, with rounding noise below `floor` (and `-0`) shown as 0.
+fn clean(v: f64, floor: f64) -> f64 {
+    if v.abs() <= floor {
+        0.0
+    } else {
+        v
+    }
+}
+
 fn figures_of(figs: &[(Part, NamedFigure)], part: Part) -> Vec<Block> {
     figs.iter()
         .filter(|(p, _)| *p == part)
@@ -65,6 +74,8 @@ pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str)
     for s in &results.load_deflection {
         let mut header = vec!["load [lb]".to_string(), "load [N]".to_string()];
         header.extend(Role::ALL.iter().map(|r| format!("{} [in]", r.label())));
+        header.push(format!("{} [mm]", Role::Eq15.label()));
+        header.push(format!("{} [mm]", Role::RingClosedForm.label()));
         if !s.measured.is_empty() {
             header.push("Table 1, measured [in]".into());
         }
@@ -92,10 +103,18 @@ pub fn html(results: &StudyResults, figs: &[(Part, NamedFigure)], summary: &str)
                     let c = s.curve(role);
                     let v = c.and_then(|c| c.points.iter().find(|p| p.load_lb == l));
                     row.push(match (c, v) {
-                        (_, Some(p)) => format!("{:.5}", p.deflection_in),
+                        (_, Some(p)) => format!("{:.5}", clean(p.deflection_in, 1e-12)),
                         (Some(c), None) if c.points.is_empty() => "not defined".into(),
                         _ => String::new(),
                     });
+                }
+                for role in [Role::Eq15, Role::RingClosedForm] {
+                    let p = s
+                        .curve(role)
+                        .and_then(|c| c.points.iter().find(|p| p.load_lb == l));
+                    row.push(p.map_or("not defined".into(), |p| {
+                        format!("{:.4}", clean(p.deflection_mm, 1e-10))
+                    }));
                 }
                 if !s.measured.is_empty() {
                     row.push(
