@@ -3,7 +3,7 @@
 
 use super::contour::contour_segments;
 use super::geometry::{Axis, Scale};
-use super::line_chart::tick_label;
+use super::line_chart::{noise_span, tick_label};
 use super::style::Rgb;
 use super::{draw_error, FigureError};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
@@ -206,16 +206,12 @@ impl HeatMap {
             .x_desc(&self.x.label)
             .y_desc(&self.y.label)
             .x_label_formatter(&|v| {
-                tick_label(
-                    *v,
-                    xs.inverse(g.edges_x[g.tx.len()]) - xs.inverse(g.edges_x[0]),
-                )
+                let r = (xs.inverse(g.edges_x[0]), xs.inverse(g.edges_x[g.tx.len()]));
+                tick_label(*v, noise_span(&self.x, r))
             })
             .y_label_formatter(&|v| {
-                tick_label(
-                    *v,
-                    ys.inverse(g.edges_y[g.ty.len()]) - ys.inverse(g.edges_y[0]),
-                )
+                let r = (ys.inverse(g.edges_y[0]), ys.inverse(g.edges_y[g.ty.len()]));
+                tick_label(*v, noise_span(&self.y, r))
             })
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))

@@ -254,8 +254,8 @@ impl LineChart {
             .configure_mesh()
             .x_desc(&self.x.label)
             .y_desc(&self.y.label)
-            .x_label_formatter(&|v| tick_label(*v, x_range.1 - x_range.0))
-            .y_label_formatter(&|v| tick_label(*v, y_range.1 - y_range.0))
+            .x_label_formatter(&|v| tick_label(*v, noise_span(&self.x, x_range)))
+            .y_label_formatter(&|v| tick_label(*v, noise_span(&self.y, y_range)))
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .light_line_style(RGBColor(238, 238, 238))
@@ -386,6 +386,16 @@ pub(crate) fn tick_label(v: f64, span: f64) -> String {
     }
 }
 
+/// The span below a billionth of which [`tick_label`] reads a tick as rounding noise: the
+/// range's extent on a linear axis; none on a log axis, whose ticks are all positive and may be
+/// far below the extent (1e-15 on an axis up to 1e-5).
+pub(crate) fn noise_span(axis: &Axis, (lo, hi): (f64, f64)) -> f64 {
+    match axis.scale {
+        Scale::Linear => hi - lo,
+        Scale::Log => 0.0,
+    }
+}
+
 /// The strokes of a legend sample, relative to its anchor: `(start, end)` in px.
 fn legend_strokes(dash: Dash) -> [(i32, i32); 3] {
     match dash {
@@ -452,5 +462,11 @@ mod tests {
         assert_eq!(tick_label(2e7, 1e8), "2e7");
         assert_eq!(tick_label(0.0, 1.0), "0");
         assert_eq!(tick_label(-2.220446049250313e-16, 2.0), "0");
+        // On a log axis no tick is noise.
+        let log = super::Axis::log("error");
+        assert_eq!(
+            tick_label(1e-15, super::noise_span(&log, (1e-18, 1e-4))),
+            "1e-15"
+        );
     }
 }

@@ -482,12 +482,23 @@ fn work_precision(w: &WorkPrecision, coupled: bool) -> Result<NamedFigure, Figur
         }
     }
     let name = if coupled { "coupled Eq. 5" } else { "Eq. 6" };
+    // Room below the curves for the legend (lower left, where the fast accurate points are not).
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold((f64::INFINITY, 0.0f64), |(l, h), e| (l.min(e), h.max(e)));
+    let y = Axis::log("max error of z off the mesh, relative [-]");
+    let y = if lo > 0.0 && hi > lo {
+        y.with_range(lo / 1e7, hi * 3.0)
+    } else {
+        y
+    };
     let chart = LineChart {
         title: format!("Work-precision, complete ring by {name}, {:.0} rpm", w.rpm),
         x: Axis::log("solve time, median of repeats [us]"),
-        y: Axis::log("max error of z off the mesh, relative [-]"),
+        y,
         series,
-        legend: LegendPosition::UpperRight,
+        legend: LegendPosition::LowerLeft,
         ..LineChart::default()
     };
     let tols: Vec<String> = {
