@@ -10,6 +10,11 @@
 //! - [`methods::run_method`] solves the ring by any method at a set of angles and returns a
 //!   [`methods::MethodResult`] (z, psi, the load-point value, roots where the method used them,
 //!   closure gap, diagnostics).
+//! - [`study::run_study`] redoes and extends Dodge's study on a model (load against deflection
+//!   at the paper's speeds, deflection around the ring, stiffness against speed with the
+//!   resonances, the Eq. 15 / ring ratio map, the solver's work-precision) and
+//!   [`study::write_outputs`] writes its figures, `results.json` and `report.html`:
+//!   `ringstiff reproduce`, the default job.
 //! - `ringstiff solve` is the scripting contract (`--json`); `ringstiff table1` compares the
 //!   paper's Table 1 with Eq. 15 and the complete ring; `ringstiff compare` puts every method
 //!   side by side.

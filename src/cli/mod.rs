@@ -1,5 +1,5 @@
-//! The command line: arguments, the `solve`, `table1`, `compare`, `sweep` and `merge` jobs, and
-//! their errors.
+//! The command line: arguments, the `reproduce` (default), `solve`, `table1`, `compare`, `sweep`
+//! and `merge` jobs, and their errors.
 
 pub mod args;
 pub mod clap_error;

@@ -13,11 +13,19 @@ use crate::output::report::{GroupsReport, RingReport};
 use serde::Serialize;
 
 /// The key suffixes and the units they mean, written into `results.json` as `units`.
-pub const UNITS: [(&str, &str); 14] = [
+pub const UNITS: [(&str, &str); 21] = [
     ("_in", "inch"),
     ("_mm", "millimetre"),
+    ("_m", "metre"),
     ("_lb", "pound-force (outward positive for loads)"),
     ("_n", "newton"),
+    ("_psi", "pound-force per square inch"),
+    ("_pa", "pascal"),
+    (
+        "_lb_s2_in4",
+        "pound-force second squared per inch to the fourth (mass density)",
+    ),
+    ("_kg_m3", "kilogram per cubic metre"),
     ("rpm, _rpm", "revolutions per minute"),
     ("_rad_per_s", "radian per second"),
     ("_lb_per_in", "pound-force per inch (stiffness)"),
@@ -28,6 +36,14 @@ pub const UNITS: [(&str, &str); 14] = [
     ("_n_m3", "newton per cubic metre (foundation modulus)"),
     ("_deg", "degree"),
     ("seconds, _seconds", "second (wall time)"),
+    (
+        "groups_at_rest, ratio, error_z, error_psi, tol, scaled_error_estimate, condition_estimate",
+        "dimensionless",
+    ),
+    (
+        "k, intervals, n",
+        "counts (Gauss points, subintervals, wavenumber)",
+    ),
 ];
 
 /// The model the study ran on.
