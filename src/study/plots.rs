@@ -191,6 +191,15 @@ fn ring_series(
     out
 }
 
+/// A title's note when Eq. 15 is not shown.
+fn missing_eq15(a: &AroundRing) -> &'static str {
+    match (&a.eq15, a.rpm == 0.0) {
+        (Some(_), _) => "",
+        (None, true) => " (Eq. 15: not defined at rest)",
+        (None, false) => " (Eq. 15: not defined here)",
+    }
+}
+
 fn load_text(lb: f64) -> String {
     if lb < 0.0 {
         format!("{} lb inward", -lb)
@@ -220,9 +229,10 @@ fn headroom(axis: Axis, a: &AroundRing) -> Axis {
 fn around_ring_w(a: &AroundRing) -> Result<NamedFigure, FigureError> {
     let chart = LineChart {
         title: format!(
-            "Radial deflection around the ring at {:.0} rpm, {}",
+            "Radial deflection around the ring at {:.0} rpm, {}{}",
             a.rpm,
-            load_text(a.load_lb)
+            load_text(a.load_lb),
+            missing_eq15(a)
         ),
         x: Axis::linear("angle from the load theta [deg]").with_range(-180.0, 180.0),
         y: Axis::linear("radial w - w_p [in]"),
@@ -252,8 +262,9 @@ fn around_ring_w(a: &AroundRing) -> Result<NamedFigure, FigureError> {
 fn around_ring_v(a: &AroundRing) -> Result<NamedFigure, FigureError> {
     let chart = LineChart {
         title: format!(
-            "Tangential displacement around the ring at {:.0} rpm",
-            a.rpm
+            "Tangential displacement around the ring at {:.0} rpm{}",
+            a.rpm,
+            missing_eq15(a)
         ),
         x: Axis::linear("angle from the load theta [deg]").with_range(-180.0, 180.0),
         y: headroom(Axis::linear("tangential v [in]"), a),
