@@ -137,19 +137,34 @@ fn angles_take_spaces_multiples_of_pi_and_degrees_and_print_the_reduced_angle() 
 
 #[test]
 fn the_default_job_takes_the_model_flags() {
-    let (code, out, err) = run(&["--rpm", "1000"]);
+    // The default job is `reproduce`, which writes `out/` in the working directory: run it in
+    // a scratch directory.
+    let dir = tempfile::tempdir().unwrap();
+    let run_in = |args: &[&str]| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_ringstiff"))
+            .args(args)
+            .current_dir(dir.path())
+            .output()
+            .expect("the binary runs");
+        (
+            o.status.code().unwrap_or(-1),
+            String::from_utf8(o.stdout).unwrap(),
+            String::from_utf8(o.stderr).unwrap(),
+        )
+    };
+    let (code, out, err) = run_in(&["--rpm", "1000"]);
     assert_eq!(code, 0, "{err}");
-    assert!(
-        out.contains("model: dodge1965 (modified: rpm) at 1000 rpm"),
-        "{out}"
-    );
-    let (code, out, _) = run(&["--model", "models/dodge1965.toml", "--load-lb", "-2"]);
-    assert_eq!(code, 0);
+    assert!(out.contains("model: dodge1965 (modified: rpm)"), "{out}");
+    assert!(dir.path().join("out/report.html").is_file());
+    let model = concat!(env!("CARGO_MANIFEST_DIR"), "/models/dodge1965.toml");
+    let (code, out, err) = run_in(&["--model", model, "--load-lb", "-2"]);
+    assert_eq!(code, 0, "{err}");
     assert!(
         out.contains("(modified: load-lb)") && out.contains("load -2 lb"),
         "{out}"
     );
-    let err = fails(&["--rpm", "-1"]);
+    let (code, _, err) = run_in(&["--rpm", "-1"]);
+    assert_ne!(code, 0);
     assert!(err.starts_with("error: --rpm:"), "{err}");
 }
 

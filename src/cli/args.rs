@@ -39,7 +39,7 @@ pub const MAX_REPEAT: u32 = 10_000;
     args_conflicts_with_subcommands = true
 )]
 pub struct Cli {
-    /// What to run; with none, the default job (today `solve`) on the model flags.
+    /// What to run; with none, `reproduce` (writes `out/`) on the model flags.
     #[command(subcommand)]
     pub command: Option<Command>,
     /// The model of the default job.
@@ -74,6 +74,9 @@ pub enum Command {
     Sweep(Box<crate::cli::sweep::SweepArgs>),
     /// Join the outputs of sweep shards into one file ordered by case.
     Merge(crate::cli::sweep::MergeArgs),
+    /// Dodge's study redone and extended: summary, figures, results.json, report.html (the
+    /// default job).
+    Reproduce(crate::cli::reproduce::ReproduceArgs),
 }
 
 /// The four dimensionless groups, the alternative to a physical model in `solve`.

@@ -1,5 +1,5 @@
-//! The command line: arguments, the `solve`, `table1`, `compare`, `sweep` and `merge` jobs, and
-//! their errors.
+//! The command line: arguments, the `reproduce` (default), `solve`, `table1`, `compare`, `sweep`
+//! and `merge` jobs, and their errors.
 
 pub mod angles;
 pub mod args;
@@ -7,6 +7,7 @@ pub mod clap_error;
 pub mod compare;
 pub mod error;
 pub mod model_args;
+pub mod reproduce;
 pub mod solve;
 pub mod sweep;
 pub mod table1;
@@ -29,14 +30,15 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Some(Command::Compare(a)) => compare::run(&a, out),
         Some(Command::Sweep(a)) => sweep::run(&a, out),
         Some(Command::Merge(a)) => sweep::run_merge(&a, out),
+        Some(Command::Reproduce(a)) => reproduce::run(&a, out),
     }
 }
 
-/// The job of a bare `ringstiff [MODEL FLAGS]`: today `solve` on that model (auto method,
-/// default angles). To make another job the default, change this one line.
+/// The job of a bare `ringstiff [MODEL FLAGS]`: `reproduce` on that model, into `out/`. To make
+/// another job the default, change this one line.
 ///
 /// # Errors
 /// As the job.
 pub fn default_job(model: ModelArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    solve::run(&SolveArgs::with_model(model), out)
+    reproduce::run(&reproduce::ReproduceArgs::with_model(model), out)
 }

@@ -1,0 +1,128 @@
+//! `ringstiff reproduce`: Dodge's (1965) study redone and extended ([`crate::study`]): prints a
+//! summary and writes every figure, `results.json` and `report.html` into `--out DIR`.
+
+use crate::cli::error::CliError;
+use crate::cli::model_args::ModelArgs;
+use crate::study::{run_study, summary, write_figures, write_outputs, StudyError, StudyOptions};
+use shell::Model;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Arguments of `ringstiff reproduce`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ReproduceArgs {
+    /// The model studied (file or preset, with physical overrides; default the paper's).
+    /// The study sweeps speed and load itself: `--rpm` and `--load-lb` only set the model's
+    /// record.
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Directory for the figures (SVG), results.json and report.html; created if missing,
+    /// files in it replaced whole.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Print a JSON summary (key speeds, deflections per lb, files) instead of the text.
+    #[arg(long)]
+    pub json: bool,
+    /// A coarser study (fewer speeds, loads, grid cells and work-precision points).
+    #[arg(long)]
+    pub quick: bool,
+    /// Write the figures (SVG) only, not results.json and report.html (for `docs/figures`).
+    #[arg(long)]
+    pub figures_only: bool,
+}
+
+impl ReproduceArgs {
+    /// The arguments of a bare `ringstiff` (the default job).
+    pub fn defaults() -> Self {
+        Self::with_model(ModelArgs::default())
+    }
+
+    /// The default job's arguments on the model `model`.
+    pub fn with_model(model: ModelArgs) -> Self {
+        Self {
+            model,
+            out: PathBuf::from("out"),
+            json: false,
+            quick: false,
+            figures_only: false,
+        }
+    }
+}
+
+/// The paper's model as the default job sees it: [`ModelArgs`] with no flags (the preset at
+/// 400 rpm under 1 lb inward; the study's speeds and loads come from [`StudyOptions`]).
+///
+/// # Panics
+/// Never: the preset is valid.
+pub fn preset_model() -> Model {
+    ModelArgs::default()
+        .model()
+        .map(|(m, _)| m)
+        .expect("the preset model is valid")
+}
+
+/// `ringstiff reproduce` on `model`.
+///
+/// # Errors
+/// [`CliError::Study`] if the study or its output fails (nothing is written then).
+pub fn run_on(model: &Model, a: &ReproduceArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    run_labelled(model, None, a, out)
+}
+
+/// [`run_on`], naming the model (`dodge1965 (modified: rpm)`) under the summary's title.
+fn run_labelled(
+    model: &Model,
+    label: Option<&str>,
+    a: &ReproduceArgs,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let options = if a.quick {
+        StudyOptions::quick()
+    } else {
+        StudyOptions::paper()
+    };
+    let start = std::time::Instant::now();
+    let results = run_study(model, &options).map_err(study)?;
+    let written = if a.figures_only {
+        write_figures(&results, &a.out)
+    } else {
+        write_outputs(&results, &a.out)
+    }
+    .map_err(study)?;
+    if a.json {
+        serde_json::to_writer(&mut *out, &summary::json(&results, &a.out, &written.files))?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    let text = summary::text(&results);
+    match (label, text.split_once('\n')) {
+        (Some(label), Some((title, rest))) => write!(out, "{title}\nmodel: {label}\n{rest}")?,
+        _ => out.write_all(text.as_bytes())?,
+    }
+    let svgs = written.files.iter().filter(|f| f.ends_with(".svg")).count();
+    let d = a.out.display();
+    let others = if a.figures_only {
+        String::new()
+    } else {
+        format!("{d}/report.html, {d}/results.json and ")
+    };
+    writeln!(
+        out,
+        "wrote {others}{svgs} figures (SVG) to {d}/ in {:.2} s",
+        start.elapsed().as_secs_f64()
+    )?;
+    Ok(())
+}
+
+/// `ringstiff reproduce` on the model its arguments give.
+///
+/// # Errors
+/// [`CliError`] for a bad model (naming the flag or file), or as [`run_on`].
+pub fn run(a: &ReproduceArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let (model, label) = a.model.model()?;
+    run_labelled(&model, Some(&label.to_string()), a, out)
+}
+
+fn study(e: StudyError) -> CliError {
+    CliError::Study(Box::new(e))
+}
