@@ -6,7 +6,7 @@
 
 use std::time::Duration;
 
-use bvp::SmallLu;
+use bvp::bench_internals::SmallLu;
 use criterion::{criterion_group, criterion_main, Criterion};
 use faer::linalg::solvers::SolveCore;
 use faer::{Conj, Mat};

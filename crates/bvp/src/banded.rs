@@ -41,6 +41,10 @@ pub(crate) struct BorderedBand {
     prow: Vec<f64>,
     pborder: Vec<f64>,
     colvals: Vec<f64>,
+    /// Row equilibration: row `r` was multiplied by `row_scale[r]`, a power of two that brings
+    /// its largest entry into `[1, 2)` (exact, and it makes partial pivoting and the condition
+    /// estimate independent of how the equations are scaled).
+    row_scale: Vec<f64>,
 }
 
 /// Elimination found no usable pivot at this column.
@@ -125,12 +129,37 @@ impl BorderedBand {
         self.end[r] = self.end[r].max(new_start);
     }
 
-    /// LU factorization with partial pivoting.
+    /// Scales every row by a power of two so that its largest entry lies in `[1, 2)`.
+    fn equilibrate_rows(&mut self) {
+        let (w, nb) = (self.w, self.nb);
+        self.row_scale.clear();
+        for r in 0..self.nrows {
+            let band = &mut self.band[r * w..(r + 1) * w];
+            let border = &mut self.border[r * nb..(r + 1) * nb];
+            let big = band
+                .iter()
+                .chain(border.iter())
+                .fold(0.0f64, |a, v| a.max(v.abs()));
+            let scale = if big > 0.0 && big.is_finite() {
+                2f64.powi(-(big.log2().floor() as i32))
+            } else {
+                1.0
+            };
+            if scale != 1.0 {
+                band.iter_mut().for_each(|v| *v *= scale);
+                border.iter_mut().for_each(|v| *v *= scale);
+            }
+            self.row_scale.push(scale);
+        }
+    }
+
+    /// LU factorization with partial pivoting of the row-equilibrated system.
     pub fn factor(&mut self) -> Result<(), BandSingular> {
         if self.nrows != self.unknowns() {
             return Err(BandSingular { column: 0 });
         }
         let (w, nb) = (self.w, self.nb);
+        self.equilibrate_rows();
         self.norm1 = self.column_norm1();
         self.order.clear();
         self.order.extend(0..self.nrows);
@@ -233,6 +262,14 @@ impl BorderedBand {
 
     /// Solve `A x = b` in place: `b` is indexed by row on entry, by unknown on exit.
     pub fn solve(&mut self, b: &mut [f64]) {
+        for (v, s) in b.iter_mut().zip(&self.row_scale) {
+            *v *= s;
+        }
+        self.solve_equilibrated(b);
+    }
+
+    /// Solve with the equilibrated system `S A`.
+    fn solve_equilibrated(&mut self, b: &mut [f64]) {
         let (w, nb, n_band) = (self.w, self.nb, self.n_band);
         for j in 0..n_band {
             let bp = b[self.pivot_row[j]];
@@ -271,7 +308,16 @@ impl BorderedBand {
     }
 
     /// Solve `A^T x = c` in place: `c` is indexed by unknown on entry, by row on exit.
+    #[cfg(test)]
     pub fn solve_transpose(&mut self, c: &mut [f64]) {
+        self.solve_transpose_equilibrated(c);
+        for (v, s) in c.iter_mut().zip(&self.row_scale) {
+            *v *= s;
+        }
+    }
+
+    /// Solve with the transpose of the equilibrated system `S A`.
+    fn solve_transpose_equilibrated(&mut self, c: &mut [f64]) {
         let (w, nb, n_band) = (self.w, self.nb, self.n_band);
         let mut u = vec![0.0; self.nrows];
         let mut cc = c.to_vec();
@@ -308,9 +354,9 @@ impl BorderedBand {
 }
 
 impl BorderedBand {
-    /// Hager–Higham estimate of the 1-norm condition number `||A||_1 ||A^-1||_1` from the
-    /// factors (Higham, *Accuracy and Stability of Numerical Algorithms*, Alg. 15.3); needs the
-    /// rows as assembled, so it is computed from a copy kept before factoring.
+    /// Hager–Higham estimate of the 1-norm condition number `||S A||_1 ||(S A)^-1||_1` of the
+    /// row-equilibrated system from the factors (Higham, *Accuracy and Stability of Numerical
+    /// Algorithms*, Alg. 15.3); `||S A||_1` is taken before factoring.
     pub fn condition_estimate(&mut self) -> f64 {
         let (n, norm_a) = (self.unknowns(), self.norm1);
         let this = std::cell::RefCell::new(self);
@@ -318,10 +364,10 @@ impl BorderedBand {
             n,
             norm_a,
             |x| {
-                this.borrow_mut().solve(x);
+                this.borrow_mut().solve_equilibrated(x);
                 true
             },
-            |x| this.borrow_mut().solve_transpose(x),
+            |x| this.borrow_mut().solve_transpose_equilibrated(x),
         )
     }
 }

@@ -13,21 +13,35 @@
 
 /// Gauss–Legendre points on `[0, 1]` and the Lagrange basis on them.
 #[derive(Debug, Clone)]
-pub struct Basis {
+pub(crate) struct Basis {
     k: usize,
     points: Vec<f64>,
+    #[cfg_attr(not(test), allow(dead_code))]
     weights: Vec<f64>,
     /// `coef[s][i]`: coefficient of `t^i` in `L_s(t)` (used for derivatives of `L_s` only).
     coef: Vec<Vec<f64>>,
     /// Barycentric weights of the points.
     bary: Vec<f64>,
-    /// An 8-point Gauss rule on `[0, 1]`, exact for the integrands of [`Basis::integral`].
+    /// A Gauss rule on `[0, 1]` exact for the integrands of [`Basis::integral`] up to the
+    /// largest order it was built for (see [`Basis::gauss_for_order`]).
     quad: (Vec<f64>, Vec<f64>),
+    /// Largest `q` for which [`Basis::integral`] is exact.
+    max_q: usize,
+}
+
+/// Nodes of the rule that integrates the repeated integrals `J_q`, `q <= max_q`, exactly: the
+/// integrand of Cauchy's formula has degree `(q - 1) + (k - 1)`, and `N` Gauss nodes are exact
+/// up to degree `2N - 1`. At least 8 (the rule's cost is in the tables, built once).
+pub(crate) fn quadrature_nodes(k: usize, max_q: usize) -> usize {
+    (max_q + k).div_ceil(2).max(8)
 }
 
 impl Basis {
-    /// The basis with `k` Gauss–Legendre points, `1 <= k <= 9`.
-    pub fn gauss(k: usize) -> Self {
+    /// The basis with `k` Gauss–Legendre points (`1 <= k <= 9`), its repeated integrals exact
+    /// up to `J_(m_max + 1)`, enough for a system of largest order `m_max` including the
+    /// integrals of its solution.
+    pub fn gauss_for_order(k: usize, m_max: usize) -> Self {
+        let max_q = m_max + 1;
         let (points, weights) = gauss_legendre_unit(k);
         let coef = (0..k).map(|s| lagrange_coefficients(&points, s)).collect();
         let bary = (0..k)
@@ -38,7 +52,7 @@ impl Basis {
                     .product::<f64>()
             })
             .collect();
-        let quad = gauss_legendre_unit(8);
+        let quad = gauss_legendre_unit(quadrature_nodes(k, max_q));
         Self {
             k,
             points,
@@ -46,7 +60,14 @@ impl Basis {
             coef,
             bary,
             quad,
+            max_q,
         }
+    }
+
+    /// [`gauss_for_order`](Self::gauss_for_order) for orders up to 8.
+    #[cfg(test)]
+    pub fn gauss(k: usize) -> Self {
+        Self::gauss_for_order(k, 8)
     }
 
     /// `L_s(t)` by the barycentric formula (stable for every `k`; the monomial form loses
@@ -79,6 +100,7 @@ impl Basis {
     }
 
     /// Gauss quadrature weights on `[0, 1]` (summing to 1).
+    #[cfg(test)]
     pub fn weights(&self) -> &[f64] {
         &self.weights
     }
@@ -89,7 +111,8 @@ impl Basis {
             return self.lagrange(t, s);
         }
         // Cauchy's formula: J_q(t) = int_0^t (t - tau)^(q-1) / (q-1)! L_s(tau) dtau, a polynomial
-        // of degree q + k - 2 <= 15 in tau, integrated exactly by the 8-point rule.
+        // of degree q + k - 2 in tau, integrated exactly by the rule (sized for q <= max_q).
+        debug_assert!(q <= self.max_q);
         let (nodes, weights) = &self.quad;
         let mut acc = 0.0;
         for (&g, &wg) in nodes.iter().zip(weights) {
@@ -117,8 +140,8 @@ impl Basis {
     }
 
     /// `sum_s values[s] J_q(t, s)` for every `q` in `1..=qmax` at once (`out[q - 1]`): the
-    /// interpolant is evaluated once at each node of the 8-point rule and reused for every `q`,
-    /// which makes evaluating a whole state `O(8 (k + m))` instead of `O(8 k^2 m)`.
+    /// interpolant is evaluated once at each node of the rule and reused for every `q`,
+    /// which makes evaluating a whole state `O(N (k + m))` instead of `O(N k^2 m)`.
     pub fn integrals_of_interpolant(&self, values: &[f64], t: f64, qmax: usize, out: &mut [f64]) {
         for v in out[..qmax].iter_mut() {
             *v = 0.0;
@@ -283,8 +306,8 @@ mod tests {
     fn repeated_integrals_reproduce_monomials() {
         // sum_s t_s^i J_q(t, s) = q-fold integral of t^i = t^(i+q) i! / (i+q)!, for i < k.
         for k in 1..=7 {
-            let b = Basis::gauss(k);
-            for q in 0..=7 {
+            let b = Basis::gauss_for_order(k, 12);
+            for q in 0..=13 {
                 for i in 0..k {
                     for &t in &[0.25, 0.5, 1.0] {
                         let v: f64 = (0..k)

@@ -1,15 +1,69 @@
 //! What a solve reports besides the solution.
 
-/// Diagnostics of a converged solve, serialisable with serde.
+use std::fmt;
+
+/// One Newton run on one mesh: how many iterations, how far the damping went down, and whether
+/// it converged. A solve that had to refine its start because Newton failed lists the failed
+/// runs in [`Diagnostics::newton_failures`] (or in
+/// [`BvpError::NewtonDiverged`](crate::BvpError::NewtonDiverged) if every run failed).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct NewtonAttempt {
+    /// Subintervals of the mesh.
+    pub intervals: usize,
+    /// Newton iterations taken.
+    pub iterations: usize,
+    /// The smallest damping factor tried.
+    pub smallest_damping: f64,
+    /// Scaled norm of the last correction.
+    pub last_correction: f64,
+    /// Max-norm of the last residual.
+    pub last_residual: f64,
+    /// Whether Newton converged on this mesh.
+    pub converged: bool,
+}
+
+impl fmt::Display for NewtonAttempt {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} subintervals: {} after {} iterations (damping down to {:.1e}, last correction {:.2e}, residual {:.2e})",
+            self.intervals,
+            if self.converged { "converged" } else { "failed" },
+            self.iterations,
+            self.smallest_damping,
+            self.last_correction,
+            self.last_residual
+        )
+    }
+}
+
+/// Diagnostics of a solve, serialisable with serde; `Display` prints a one-line summary.
+///
+/// ```
+/// use bvp::*;
+/// let sys = FnSystem::new(vec![2], |_x, z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = -z[0]).linear();
+/// let bc = LinearConditions::new()
+///     .row(vec![Term::new(Endpoint::start(0), 0, 0, 1.0)], 0.0)
+///     .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 1.0);
+/// let sol = solve(&Problem::new(sys, bc, Domain::interval(0.0, 1.0)?)?, &SolverOptions::default())?;
+/// let line = sol.diagnostics().to_string();
+/// assert!(line.contains("subintervals") && line.contains("k = 5"));
+/// # Ok::<(), BvpError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Diagnostics {
     /// Gauss points per subinterval.
     pub k: usize,
-    /// Subintervals of the final (fine) mesh.
+    /// Subintervals of the mesh of the returned solution.
     pub intervals: usize,
     /// Subintervals per region.
     pub intervals_per_region: Vec<usize>,
-    /// Largest estimated error scaled by `atol + rtol |u|` (below 1 means within tolerance).
+    /// The estimated error of the returned solution in units of the tolerance: the largest over
+    /// the controlled `u_i^(j)` and over eight points per subinterval of
+    /// `estimate / (atol + rtol |u_i^(j)|)`, where the estimate is twice the difference to the
+    /// solution on the previous (twice coarser) mesh divided by `2^p - 1`, `p` the order of
+    /// `u_i^(j)` (see the crate documentation). Below 1 means within tolerance; a solve returns
+    /// `Ok` only then (except [`solve_on_mesh`](crate::solve_on_mesh), which reports it).
     pub scaled_error_estimate: f64,
     /// Largest absolute error estimate, per component and derivative `j < m_i`.
     pub error_estimate: Vec<Vec<f64>>,
@@ -17,14 +71,48 @@ pub struct Diagnostics {
     pub residual: f64,
     /// Newton iterations over all meshes.
     pub newton_iterations: usize,
-    /// Mesh selections made (each solves on a mesh and on its halving).
+    /// Meshes solved (each after the first compared with its predecessor).
     pub mesh_iterations: usize,
-    /// 1-norm condition estimate of the final condensed collocation system.
+    /// 1-norm condition estimate of the final condensed collocation system, after row
+    /// equilibration.
     pub condition_estimate: f64,
+    /// Estimated rounding error relative to the solution's scale:
+    /// `condition_estimate * eps * safety` (the tolerance must not be below it).
+    pub attainable_accuracy: f64,
+    /// Newton runs that failed and made the solve halve its mesh (empty when none did).
+    pub newton_failures: Vec<NewtonAttempt>,
     /// Wall time of the whole solve.
     pub solve_seconds: f64,
     /// Tolerances in force.
     pub atol: f64,
     /// Tolerances in force.
     pub rtol: f64,
+}
+
+impl fmt::Display for Diagnostics {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "k = {}, {} subintervals after {} meshes and {} Newton iterations; error estimate {:.2e} of the tolerance (atol {:.1e}, rtol {:.1e}); condition estimate {:.2e}, attainable {:.1e}; residual {:.2e}; {:.1} us",
+            self.k,
+            self.intervals,
+            self.mesh_iterations,
+            self.newton_iterations,
+            self.scaled_error_estimate,
+            self.atol,
+            self.rtol,
+            self.condition_estimate,
+            self.attainable_accuracy,
+            self.residual,
+            self.solve_seconds * 1e6
+        )?;
+        if !self.newton_failures.is_empty() {
+            write!(
+                f,
+                "; Newton failed on {} coarser meshes first",
+                self.newton_failures.len()
+            )?;
+        }
+        Ok(())
+    }
 }

@@ -8,7 +8,8 @@
 
 use crate::banded::BorderedBand;
 use crate::conditions::{Conditions, EndValues};
-use crate::error::BvpError;
+use crate::diagnostics::NewtonAttempt;
+use crate::error::{BvpError, Singularity};
 use crate::jacobian::conditions_jacobian;
 use crate::layout::Layout;
 use crate::local::{
@@ -20,10 +21,27 @@ use crate::options::LinearSolver;
 use crate::problem::{OdeSystem, Problem};
 use crate::sparse::SparseSystem;
 
-/// What Newton reports on success.
+/// What Newton reports, converged or not.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct NewtonReport {
     pub iterations: usize,
+    pub smallest_damping: f64,
+    pub last_correction: f64,
+    pub last_residual: f64,
+    pub converged: bool,
+}
+
+impl NewtonReport {
+    pub fn attempt(&self, intervals: usize) -> NewtonAttempt {
+        NewtonAttempt {
+            intervals,
+            iterations: self.iterations,
+            smallest_damping: self.smallest_damping,
+            last_correction: self.last_correction,
+            last_residual: self.last_residual,
+            converged: self.converged,
+        }
+    }
 }
 
 /// Buffers of a finished [`Discrete`], handed to the next one so that a solve allocates its
@@ -297,14 +315,13 @@ impl<'a> Discrete<'a> {
                 self.band.solve(&mut d);
                 if d.iter().any(|v| !v.is_finite()) {
                     return Err(BvpError::SingularSystem {
-                        kind: crate::error::Singularity::ZeroPivot { index: 0 },
+                        kind: Singularity::NonFiniteSolve,
                         intervals: self.intervals.len(),
                     });
                 }
             }
             LinearSolver::SparseLu => {
-                let global = self.sparse.as_ref().ok_or(BvpError::SingularSystem {
-                    kind: crate::error::Singularity::ZeroPivot { index: 0 },
+                let global = self.sparse.as_ref().ok_or(BvpError::NotFactored {
                     intervals: self.intervals.len(),
                 })?;
                 global
@@ -374,35 +391,45 @@ impl<'a> Discrete<'a> {
         }
     }
 
-    /// Solve the collocation equations on this mesh from the current iterate.
+    /// Solve the collocation equations on this mesh from the current iterate. `Ok` carries
+    /// the report whether Newton converged or not (`report.converged`); `Err` is for failures
+    /// that refining the mesh cannot cure (a singular system, a non-finite condition).
     pub fn newton<S: OdeSystem, C: Conditions>(
         &mut self,
         prob: &Problem<S, C>,
         atol: f64,
         rtol: f64,
         max_iterations: usize,
+        min_damping: f64,
     ) -> Result<NewtonReport, BvpError> {
         // Newton stops when its correction is a small fraction of the discretization tolerance.
         let target = 1e-3;
         let linear = prob.system.is_linear();
-        let mut last_norm = f64::INFINITY;
-        let mut last_res = f64::INFINITY;
+        let mut report = NewtonReport {
+            smallest_damping: 1.0,
+            last_correction: f64::INFINITY,
+            last_residual: f64::INFINITY,
+            ..NewtonReport::default()
+        };
         let mut lambda: f64 = 1.0;
+        let (mut z0, mut w0, mut p0) = (Vec::new(), Vec::new(), Vec::new());
         for it in 1..=max_iterations {
-            last_res = self.linearize_all(prob)?;
+            report.iterations = it;
+            report.last_residual = self.linearize_all(prob)?;
             let (d, dw) = self.correction()?;
             let norm = self.scaled_norm(&d, atol, rtol);
-            if linear {
+            report.last_correction = norm;
+            if linear || norm <= target {
                 self.apply(&d, &dw, 1.0);
-                return Ok(NewtonReport { iterations: 1 });
+                report.converged = true;
+                return Ok(report);
             }
-            if norm <= target {
-                self.apply(&d, &dw, 1.0);
-                return Ok(NewtonReport { iterations: it });
-            }
-            let (z0, w0, p0) = (self.z.clone(), self.w.clone(), self.p.clone());
+            z0.clone_from(&self.z);
+            w0.clone_from(&self.w);
+            p0.clone_from(&self.p);
             lambda = (lambda * 4.0).min(1.0);
             loop {
+                report.smallest_damping = report.smallest_damping.min(lambda);
                 self.apply(&d, &dw, lambda);
                 let trial = self.refresh(prob).and_then(|_| self.correction());
                 let ok = match trial {
@@ -412,14 +439,19 @@ impl<'a> Discrete<'a> {
                             if lambda == 1.0 && nbar <= target {
                                 // Converged: take the simplified correction too.
                                 self.apply(&dbar, &dwbar, 1.0);
-                                return Ok(NewtonReport { iterations: it });
+                                report.converged = true;
+                                return Ok(report);
                             }
                             true
                         } else {
                             false
                         }
                     }
-                    Err(BvpError::NonFinite { .. }) => false,
+                    Err(BvpError::NonFinite { .. })
+                    | Err(BvpError::SingularSystem {
+                        kind: Singularity::NonFiniteSolve,
+                        ..
+                    }) => false,
                     Err(e) => return Err(e),
                 };
                 if ok {
@@ -429,21 +461,61 @@ impl<'a> Discrete<'a> {
                 self.w.copy_from_slice(&w0);
                 self.p.copy_from_slice(&p0);
                 lambda *= 0.5;
-                if lambda < 1e-4 {
-                    return Err(BvpError::NewtonDiverged {
-                        iterations: it,
-                        last_correction: norm,
-                        last_residual: last_res,
-                    });
+                if lambda < min_damping {
+                    return Ok(report);
                 }
             }
-            last_norm = norm;
         }
-        Err(BvpError::NewtonDiverged {
-            iterations: max_iterations,
-            last_correction: last_norm,
-            last_residual: last_res,
-        })
+        Ok(report)
+    }
+
+    /// The rounding probe: the change of the mesh states (largest `|dz|` per state entry) that
+    /// a rounding-sized perturbation of every collocation equation causes, `eps` times the
+    /// size of its terms (`local::rounding_sizes`), all of one sign: the rounding of `f` along a
+    /// smooth solution is correlated from point to point, and a coherent perturbation excites
+    /// the slow modes that amplify it most (pseudo-random signs were measured to
+    /// underestimate the floor of `tests/soft_ring.rs` a hundredfold), solved with the
+    /// last factorization. It measures how much the formulation amplifies the rounding in
+    /// evaluating `f`, which no scaling of the unknowns removes (cancellation between large
+    /// terms of `f`, as in the nearly inextensible ring).
+    pub fn rounding_probe(&mut self) -> Result<Vec<f64>, BvpError> {
+        let lay = self.lay;
+        let (mstar, kn) = (lay.mstar, lay.local());
+        let eps = f64::EPSILON / 2.0;
+        self.rhs.clear();
+        self.rhs.resize(self.g.len(), 0.0);
+        if self.solver == LinearSolver::Banded {
+            self.rhs.resize(self.rhs.len() + self.links.len(), 0.0);
+        }
+        let mut v = vec![0.0; kn];
+        let mut out = vec![0.0; mstar];
+        for (q, iv) in self.intervals.iter().enumerate() {
+            let b = &self.blocks[q];
+            let zl = &self.z[iv.state..iv.state + mstar];
+            let w = &self.w[q * kn..(q + 1) * kn];
+            crate::local::rounding_sizes(lay, b, iv.h, zl, w, &mut self.scratch, &mut v);
+            for vr in v.iter_mut() {
+                *vr *= eps;
+            }
+            crate::local::perturbation_rhs(lay, b, iv.h, &mut v, &mut out);
+            self.rhs.extend_from_slice(&out);
+        }
+        let mut d = std::mem::take(&mut self.rhs);
+        match self.solver {
+            LinearSolver::Banded => self.band.solve(&mut d),
+            LinearSolver::SparseLu => {
+                let global = self.sparse.as_ref().ok_or(BvpError::NotFactored {
+                    intervals: self.intervals.len(),
+                })?;
+                global.solve(&mut d)?;
+            }
+        }
+        let mut change = vec![0.0f64; mstar];
+        for (i, v) in d[..self.z.len()].iter().enumerate() {
+            change[i % mstar] = change[i % mstar].max(v.abs());
+        }
+        self.rhs = d;
+        Ok(change)
     }
 
     /// Condition estimate of the last factorization.

@@ -2,6 +2,9 @@
 
 use serde::Serialize;
 
+use crate::diagnostics::NewtonAttempt;
+use crate::solution::Solution;
+
 /// Why the collocation system could not be solved reliably.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[non_exhaustive]
@@ -12,6 +15,9 @@ pub enum Singularity {
         /// Where elimination stopped (global system) or the local block that failed.
         index: usize,
     },
+    /// The factorization went through but solving with it overflowed or produced a NaN: the
+    /// system is singular to working precision.
+    NonFiniteSolve,
     /// The condition estimate grows under mesh halving like a power of `1/h` while the
     /// discretization error shrinks: the discrete systems approach a singular continuous
     /// problem, one whose homogeneous version has a nontrivial solution.
@@ -21,12 +27,34 @@ pub enum Singularity {
         /// Condition estimate on the halved mesh.
         fine: f64,
     },
-    /// The system factors, but its condition estimate exceeds what double precision can resolve:
+    /// The system factors, but its condition estimate exceeds
+    /// [`SolverOptions::max_condition_estimate`](crate::SolverOptions::max_condition_estimate):
     /// the problem is ill-posed (near a singular one) at these data.
     IllConditioned {
-        /// 1-norm condition estimate of the condensed global system.
+        /// 1-norm condition estimate of the equilibrated condensed global system.
         condition_estimate: f64,
     },
+}
+
+impl std::fmt::Display for Singularity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Singularity::ZeroPivot { index } => {
+                write!(f, "a zero pivot at unknown or block {index}")
+            }
+            Singularity::NonFiniteSolve => {
+                write!(f, "solving with the factors overflowed (singular to working precision)")
+            }
+            Singularity::LooksSingular { coarse, fine } => write!(
+                f,
+                "the condition estimate grows from {coarse:.3e} to {fine:.3e} under mesh halving, like that of a singular problem"
+            ),
+            Singularity::IllConditioned { condition_estimate } => write!(
+                f,
+                "condition estimate {condition_estimate:.3e} above the limit"
+            ),
+        }
+    }
 }
 
 /// Every way a set-up or a solve can fail. Each variant carries the values involved.
@@ -64,25 +92,36 @@ pub enum BvpError {
         region: usize,
     },
     /// The linearised collocation system is singular or too ill-conditioned to trust.
-    #[error("singular collocation system on {intervals} subintervals: {kind:?}")]
+    #[error("singular collocation system on {intervals} subintervals: {kind}")]
     SingularSystem {
         /// What was detected.
         kind: Singularity,
         /// Mesh size when it happened.
         intervals: usize,
     },
-    /// Damped Newton did not converge.
-    #[error("Newton did not converge after {iterations} iterations (last scaled correction {last_correction:e}, last residual {last_residual:e})")]
+    /// A solve was asked of a linear system that was never factored (a solver bug, reported
+    /// rather than panicking).
+    #[error(
+        "internal: the global system on {intervals} subintervals was solved before it was factored"
+    )]
+    NotFactored {
+        /// Mesh size when it happened.
+        intervals: usize,
+    },
+    /// Damped Newton did not converge, on the starting mesh nor on any of its halvings.
+    #[error("Newton did not converge after {iterations} iterations (last scaled correction {last_correction:e}, last residual {last_residual:e}); tried {} meshes{}", attempts.len(), describe_attempts(attempts))]
     NewtonDiverged {
-        /// Iterations taken.
+        /// Iterations taken on the last mesh tried.
         iterations: usize,
         /// Scaled norm of the last Newton correction.
         last_correction: f64,
         /// Max-norm of the last collocation and condition residual.
         last_residual: f64,
+        /// Every mesh tried, with its iterations and smallest damping factor.
+        attempts: Vec<NewtonAttempt>,
     },
-    /// Mesh refinement would exceed the mesh limit.
-    #[error("mesh limit of {max_intervals} subintervals reached; best scaled error {best_error:e} (1 means at tolerance) on {intervals} subintervals")]
+    /// Mesh selection would exceed the mesh limit, or ran out of mesh selections.
+    #[error("mesh limit of {max_intervals} subintervals (or of the mesh selections) reached; best scaled error {best_error:e} (1 means at tolerance) on {intervals} subintervals")]
     MeshLimit {
         /// The limit in force.
         max_intervals: usize,
@@ -90,6 +129,35 @@ pub enum BvpError {
         intervals: usize,
         /// Best error reached, scaled by the tolerance (the estimate divided by `atol + rtol |u|`).
         best_error: f64,
+        /// The best solution reached (its diagnostics say how good), to restart from with
+        /// [`Start::from_solution`](crate::Start::from_solution) or to use at its accuracy.
+        best: Option<Box<Solution>>,
+    },
+    /// The tolerance asked for is below what the conditioning of the problem lets double
+    /// precision attain: `attainable` is the estimated rounding error, `condition_estimate *
+    /// eps` relative to the solution's scale, of the equilibrated system.
+    #[error("tolerance {requested:e} is below the attainable accuracy {attainable:.1e} (condition estimate {condition_estimate:.2e} of the equilibrated system on {intervals} subintervals)")]
+    Unattainable {
+        /// The smallest tolerance asked for, relative to the solution's scale.
+        requested: f64,
+        /// The estimated attainable relative accuracy.
+        attainable: f64,
+        /// The condition estimate it comes from.
+        condition_estimate: f64,
+        /// Mesh size when it was found.
+        intervals: usize,
+    },
+    /// A continuation step failed, even with the parameter step bisected.
+    #[error("continuation step {index} (parameter {value}) failed after {} solved steps: {source}", solved.len())]
+    Continuation {
+        /// Which step (0 for the first value).
+        index: usize,
+        /// The parameter value of that step.
+        value: f64,
+        /// Why it failed (the last attempt).
+        source: Box<BvpError>,
+        /// The solutions of the steps before it, in order.
+        solved: Vec<Solution>,
     },
     /// The point lies outside the domain.
     #[error("x = {x} lies outside the domain [{a}, {b}]")]
@@ -101,4 +169,12 @@ pub enum BvpError {
         /// Right end.
         b: f64,
     },
+}
+
+fn describe_attempts(attempts: &[NewtonAttempt]) -> String {
+    attempts
+        .iter()
+        .map(|a| format!("; {a}"))
+        .collect::<Vec<_>>()
+        .concat()
 }

@@ -22,6 +22,24 @@ pub(crate) struct Estimate {
     pub abs: Vec<Vec<f64>>,
     /// Overall maximum of `ratio`.
     pub max_ratio: f64,
+    /// Largest difference `|fine - coarse|` per state entry over the samples, for the observed
+    /// order of the next pass.
+    pub diff: Vec<f64>,
+}
+
+/// The order assumed for state entry `u_i^(j)` (order `m`, `k` points): the theoretical
+/// `p = min(k + m - j, 2k)` when the previous pass (on the mesh half as fine, nested) confirms
+/// it, or the order observed over the two passes if lower (at least 1); without a previous pass,
+/// `min(p, k)`, the stage order to which stiff problems reduce collocation (Prothero and
+/// Robinson; Hairer and Wanner, *Solving ODEs II*, IV.15). `tests/soft_ring.rs` has a nearly
+/// inextensible ring whose error falls like `h^5` at `k = 7` on coarse meshes, where the
+/// theoretical `h^11` made the halving estimate 30 times too small.
+fn assumed_order(theory: usize, k: usize, previous: Option<f64>, diff: f64) -> f64 {
+    match previous {
+        Some(prev) if prev > 0.0 && diff > 0.0 => (prev / diff).log2().clamp(1.0, theory as f64),
+        Some(_) => theory as f64,
+        None => theory.min(k) as f64,
+    }
 }
 
 /// Sample points `(t on the coarse subinterval, which fine half, t on that half)`: the eight
@@ -44,7 +62,8 @@ const SAMPLES: [(f64, usize, f64); 8] = [
 /// (`tests/turning_point.rs`, k = 7).
 const ESTIMATE_SAFETY: f64 = 2.0;
 
-/// Compare `coarse` with `fine` (the halved mesh).
+/// Compare `coarse` with `fine` (the halved mesh). `previous` is the [`Estimate::diff`] of the
+/// pass whose fine mesh is `coarse`, if there was one.
 pub(crate) fn estimate(
     for_coarse: bool,
     coarse: &Discrete<'_>,
@@ -52,6 +71,7 @@ pub(crate) fn estimate(
     atol: f64,
     rtol: f64,
     controlled: Option<&[(usize, usize)]>,
+    previous: Option<&[f64]>,
 ) -> Estimate {
     let lay = coarse.lay;
     let (mstar, kn) = (lay.mstar, lay.local());
@@ -62,6 +82,10 @@ pub(crate) fn estimate(
     let mut abs: Vec<Vec<f64>> = lay.orders.iter().map(|&m| vec![0.0; m]).collect();
     let mut vc = vec![0.0; mstar];
     let mut vf = vec![0.0; mstar];
+    // Pass 1: the largest difference per subinterval and state entry, and over the mesh.
+    let mut local = vec![0.0f64; nint * mstar];
+    let mut scale = vec![0.0f64; nint * mstar];
+    let mut diff = vec![0.0f64; mstar];
     for (q, iv) in coarse.intervals.iter().enumerate() {
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
@@ -79,29 +103,52 @@ pub(crate) fn estimate(
                 Some(tab) => lay.state_with(tab, fiv.h, zf, wf, &mut vf),
                 None => lay.state_at(tf, fiv.h, zf, wf, &mut vf),
             }
-            for (i, &m) in lay.orders.iter().enumerate() {
-                for j in 0..m {
-                    let c = lay.offsets[i] + j;
-                    // Between mesh points O(h^(k+m-j)), but never better than the O(h^(2k)) that the
-                    // mesh values carry everywhere (it dominates when k < m).
-                    let p = (k + m - j).min(2 * k);
-                    let two_p = 2f64.powi(p as i32);
-                    // Error of the fine solution, or (for_coarse) of the coarse one.
-                    let e = ESTIMATE_SAFETY * (vf[c] - vc[c]).abs()
-                        / if for_coarse {
-                            1.0 - 1.0 / two_p
-                        } else {
-                            two_p - 1.0
-                        };
-                    abs[i][j] = abs[i][j].max(e);
-                    if controlled.is_some_and(|pairs| !pairs.contains(&(i, j))) {
-                        continue;
-                    }
-                    let r = e / (atol + rtol * vf[c].abs());
-                    if r > ratio[q] {
-                        ratio[q] = r;
-                        order[q] = p;
-                    }
+            for c in 0..mstar {
+                let dv = (vf[c] - vc[c]).abs();
+                // The tolerance is met where the ratio of error to atol + rtol |u| is; keep
+                // the worst sample's difference and magnitude together.
+                let l = q * mstar + c;
+                let old = local[l] / (atol + rtol * scale[l]);
+                if dv / (atol + rtol * vf[c].abs()) >= old {
+                    local[l] = dv;
+                    scale[l] = vf[c].abs();
+                }
+                diff[c] = diff[c].max(dv);
+            }
+        }
+    }
+    // Pass 2: orders per state entry, then the scaled estimate per subinterval.
+    let mut orders = vec![0.0f64; mstar];
+    for (i, &m) in lay.orders.iter().enumerate() {
+        for j in 0..m {
+            let c = lay.offsets[i] + j;
+            // Between mesh points O(h^(k+m-j)), but never better than the O(h^(2k)) that the
+            // mesh values carry everywhere (it dominates when k < m).
+            let theory = (k + m - j).min(2 * k);
+            orders[c] = assumed_order(theory, k, previous.map(|p| p[c]), diff[c]);
+        }
+    }
+    for q in 0..nint {
+        for (i, &m) in lay.orders.iter().enumerate() {
+            for j in 0..m {
+                let c = lay.offsets[i] + j;
+                let p = orders[c];
+                let two_p = 2f64.powf(p);
+                // Error of the fine solution, or (for_coarse) of the coarse one.
+                let e = ESTIMATE_SAFETY * local[q * mstar + c]
+                    / if for_coarse {
+                        1.0 - 1.0 / two_p
+                    } else {
+                        two_p - 1.0
+                    };
+                abs[i][j] = abs[i][j].max(e);
+                if controlled.is_some_and(|pairs| !pairs.contains(&(i, j))) {
+                    continue;
+                }
+                let r = e / (atol + rtol * scale[q * mstar + c]);
+                if r > ratio[q] {
+                    ratio[q] = r;
+                    order[q] = p.round().max(1.0) as usize;
                 }
             }
         }
@@ -112,6 +159,7 @@ pub(crate) fn estimate(
         order,
         abs,
         max_ratio,
+        diff,
     }
 }
 

@@ -1,8 +1,7 @@
 //! Sizes and index maps shared by assembly, solution and error estimation, and the basis tables
 //! that depend only on `k` and the orders.
 
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::Arc;
 
 use crate::basis::{taylor, Basis};
 
@@ -18,12 +17,13 @@ pub(crate) struct Layout {
     pub mstar: usize,
     /// Unknown parameters.
     pub np: usize,
-    /// Basis tables for this `k` and the largest order, shared between solves.
+    /// Basis tables for this `k` and the largest order, shared between solves through a
+    /// [`Workspace`](crate::Workspace).
     pub t: Arc<Tables>,
 }
 
 /// The basis tabulated for one `k` up to one largest order; built once per `(k, max m)` and
-/// kept for the life of the process (a few kilobytes each).
+/// kept by the [`Workspace`](crate::Workspace) (a few kilobytes each).
 #[derive(Debug)]
 pub(crate) struct Tables {
     pub basis: Basis,
@@ -39,25 +39,9 @@ pub(crate) struct Tables {
     pub j_next: Vec<f64>,
 }
 
-/// Tables by `(k, max order)`.
-type TableCache = HashMap<(usize, usize), Arc<Tables>>;
-
 impl Tables {
-    /// The shared tables for `k` points and orders up to `mmax`.
-    fn shared(k: usize, mmax: usize) -> Arc<Tables> {
-        static CACHE: OnceLock<Mutex<TableCache>> = OnceLock::new();
-        let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-        let mut map = match cache.lock() {
-            Ok(m) => m,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        map.entry((k, mmax))
-            .or_insert_with(|| Arc::new(Tables::new(k, mmax)))
-            .clone()
-    }
-
-    fn new(k: usize, mmax: usize) -> Tables {
-        let basis = Basis::gauss(k);
+    pub(crate) fn new(k: usize, mmax: usize) -> Tables {
+        let basis = Basis::gauss_for_order(k, mmax);
         let t = basis.points().to_vec();
         let jt = (0..=mmax)
             .map(|q| {
@@ -133,8 +117,9 @@ pub(crate) const SAMPLE_POINTS: [f64; 15] = [
 ];
 
 impl Layout {
-    pub fn new(orders: &[usize], np: usize, k: usize) -> Self {
-        let mmax = *orders.iter().max().unwrap_or(&1);
+    /// The layout of `orders` with `np` parameters on the tables `t` (of the problem's `k`
+    /// and largest order).
+    pub fn new(orders: &[usize], np: usize, t: Arc<Tables>) -> Self {
         let mut offsets = Vec::with_capacity(orders.len());
         let mut acc = 0;
         for &m in orders {
@@ -147,7 +132,7 @@ impl Layout {
             n: orders.len(),
             mstar: acc,
             np,
-            t: Tables::shared(k, mmax),
+            t,
         }
     }
 

@@ -73,16 +73,22 @@
 // Index loops mirror the formulas of the collocation equations (rows, columns, derivatives).
 #![allow(clippy::needless_range_loop)]
 
+mod adaptive;
 mod assembly;
 mod banded;
 mod basis;
+mod checks;
 mod condition;
 mod conditions;
+mod continuation;
+mod converge;
 mod dense_lu;
 mod diagnostics;
 mod discrete;
 mod error;
 mod estimate;
+mod finish;
+mod fixed;
 mod jacobian;
 mod layout;
 mod local;
@@ -92,14 +98,23 @@ mod problem;
 mod solution;
 mod solver;
 mod sparse;
+mod workspace;
 
-pub use basis::Basis;
 pub use conditions::{Conditions, EndValues, Endpoint, FnConditions, LinearConditions, Side, Term};
-pub use dense_lu::{SmallLu, ZeroPivot};
-pub use diagnostics::Diagnostics;
+pub use continuation::{continuation, continuation_with};
+pub use diagnostics::{Diagnostics, NewtonAttempt};
 pub use error::{BvpError, Singularity};
 pub use mesh::Mesh;
 pub use options::{LinearSolver, SolverOptions};
 pub use problem::{Domain, FnSystem, OdeSystem, Problem};
 pub use solution::Solution;
-pub use solver::{solve, solve_from, solve_on_mesh, Start, StateGuess};
+pub use solver::{
+    solve, solve_from, solve_on_mesh, solve_on_mesh_with, solve_with, Start, StateGuess,
+};
+pub use workspace::Workspace;
+
+/// The small dense LU of the local condensation, exposed only for the crate's benchmarks.
+#[doc(hidden)]
+pub mod bench_internals {
+    pub use crate::dense_lu::SmallLu;
+}

@@ -43,6 +43,9 @@ pub(crate) struct LocalBlock {
     pub pi: Vec<f64>,
     /// Continuity right-hand side `-E - B phi`.
     pub crhs: Vec<f64>,
+    /// `|df_i/dZ_j|` at each collocation point of the last linearisation, row `r n + i`,
+    /// `m*` per row (for the rounding probe).
+    pub abs_jacobian: Vec<f64>,
 }
 
 /// Work arrays reused across subintervals.
@@ -187,6 +190,7 @@ fn collocation_residual<S: OdeSystem>(
     with_jacobian: bool,
     block: &mut [f64],
     wmat: &mut [f64],
+    abs_jacobian: &mut [f64],
 ) -> Result<f64, BvpError> {
     let k = lay.k();
     let (n, mstar, np) = (lay.n, lay.mstar, lay.np);
@@ -221,6 +225,12 @@ fn collocation_residual<S: OdeSystem>(
         for i in 0..n {
             let row = r * n + i;
             let dfi = &sc.dfdz[i * mstar..(i + 1) * mstar];
+            for (a, d) in abs_jacobian[row * mstar..(row + 1) * mstar]
+                .iter_mut()
+                .zip(dfi)
+            {
+                *a = d.abs();
+            }
             // W row: identity minus df/dZ times dZ/dw.
             for (ip, &m) in lay.orders.iter().enumerate() {
                 let off = lay.offsets[ip];
@@ -282,6 +292,8 @@ pub(crate) fn linearize<S: OdeSystem>(
     block.xyphi.clear();
     block.xyphi.resize(kn * stride, 0.0);
     let mut xyphi = std::mem::take(&mut block.xyphi);
+    block.abs_jacobian.clear();
+    block.abs_jacobian.resize(kn * mstar, 0.0);
     let fmax = collocation_residual(
         sys,
         lay,
@@ -295,6 +307,7 @@ pub(crate) fn linearize<S: OdeSystem>(
         true,
         &mut xyphi,
         &mut wmat,
+        &mut block.abs_jacobian,
     );
     let fmax = match fmax {
         Ok(v) => v,
@@ -424,6 +437,7 @@ pub(crate) fn residual_norms<S: OdeSystem>(
         false,
         &mut rhs,
         &mut unused,
+        &mut [],
     );
     sc.rhs = rhs;
     let fmax = fmax?;
@@ -433,6 +447,56 @@ pub(crate) fn residual_norms<S: OdeSystem>(
         collocation: fmax,
         continuity: emax,
     })
+}
+
+/// The size of the rounding in each collocation equation `w - f(x, Z)` at the iterate
+/// `(zl, w)`: `2 |w| + sum_j |df/dZ_j| |Z_j|` (with `|f| = |w|` at a solution), from the
+/// Jacobian of the last linearisation.
+pub(crate) fn rounding_sizes(
+    lay: &Layout,
+    block: &LocalBlock,
+    h: f64,
+    zl: &[f64],
+    w: &[f64],
+    sc: &mut Scratch,
+    out: &mut [f64],
+) {
+    let (n, mstar) = (lay.n, lay.mstar);
+    let mmax = *lay.orders.iter().max().unwrap_or(&1);
+    fill_powers(&mut sc.hp, &mut sc.hf, h, mmax);
+    sc.zr.resize(mstar, 0.0);
+    for r in 0..lay.k() {
+        state_at_point(lay, r, &sc.hp, zl, w, &mut sc.zr);
+        for i in 0..n {
+            let row = r * n + i;
+            let a = &block.abs_jacobian[row * mstar..(row + 1) * mstar];
+            out[row] =
+                2.0 * w[row].abs() + a.iter().zip(&sc.zr).map(|(d, z)| d * z.abs()).sum::<f64>();
+        }
+    }
+}
+
+/// The continuity right-hand side `-B W^-1 v` that a perturbation `v` of the collocation
+/// equations causes (for the rounding probe); `v` is overwritten.
+pub(crate) fn perturbation_rhs(
+    lay: &Layout,
+    block: &LocalBlock,
+    h: f64,
+    v: &mut [f64],
+    out: &mut [f64],
+) {
+    let mmax = *lay.orders.iter().max().unwrap_or(&1);
+    let mut hp = Vec::with_capacity(mmax + 1);
+    let mut x = 1.0;
+    for _ in 0..=mmax {
+        hp.push(x);
+        x *= h;
+    }
+    block.lu.solve_in_place(v, 1);
+    apply_b(lay, &hp, v, 1, 0, out);
+    for o in out.iter_mut() {
+        *o = -*o;
+    }
 }
 
 /// Recover `dw = -phi - X dz_l - Y dp` after the global solve.

@@ -11,7 +11,7 @@ use crate::mesh::Mesh;
 /// Between mesh points each component is the collocation polynomial of degree `k + m_i - 1`;
 /// the state `(u_i, ..., u_i^(m_i - 1))` is continuous within a region. At an interface use
 /// [`value_in_region`](Self::value_in_region) to pick a side.
-#[derive(Debug, Clone)]
+#[derive(Clone)]
 pub struct Solution {
     lay: Layout,
     mesh: Mesh,
@@ -21,10 +21,41 @@ pub struct Solution {
     w: Vec<f64>,
     p: Vec<f64>,
     diagnostics: Diagnostics,
+    /// The coarser mesh of the error estimate, where a warm start from this solution begins.
+    compared: Option<Mesh>,
+}
+
+impl std::fmt::Debug for Solution {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Solution")
+            .field("orders", &self.lay.orders)
+            .field("k", &self.lay.k())
+            .field("intervals", &self.mesh.intervals())
+            .field("parameters", &self.p)
+            .field("diagnostics", &self.diagnostics)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Two solutions are equal when they are the same piecewise polynomial: same orders, mesh,
+/// unknowns and parameters (diagnostics are not compared).
+impl PartialEq for Solution {
+    fn eq(&self, other: &Self) -> bool {
+        self.lay.orders == other.lay.orders
+            && self.lay.k() == other.lay.k()
+            && self.mesh == other.mesh
+            && self.z == other.z
+            && self.w == other.w
+            && self.p == other.p
+    }
 }
 
 impl Solution {
-    pub(crate) fn from_discrete(d: &Discrete<'_>, diagnostics: Diagnostics) -> Self {
+    pub(crate) fn from_discrete(
+        d: &Discrete<'_>,
+        diagnostics: Diagnostics,
+        compared: Option<Mesh>,
+    ) -> Self {
         Self {
             lay: d.lay.clone(),
             mesh: d.mesh.clone(),
@@ -37,7 +68,15 @@ impl Solution {
             w: d.w.clone(),
             p: d.p.clone(),
             diagnostics,
+            compared,
         }
+    }
+
+    /// The mesh a warm start from this solution begins on: the coarser mesh of its error
+    /// estimate (so that a chain of warm starts keeps its mesh instead of doubling it), or the
+    /// solution's own mesh.
+    pub(crate) fn start_mesh(&self) -> &Mesh {
+        self.compared.as_ref().unwrap_or(&self.mesh)
     }
 
     /// The unknown parameters (empty if none).

@@ -107,10 +107,24 @@ fn options_out_of_range_name_the_option() {
         ),
         (
             SolverOptions {
-                ill_conditioned: 0.5,
+                max_condition_estimate: 0.5,
                 ..Default::default()
             },
-            "ill_conditioned",
+            "max_condition_estimate",
+        ),
+        (
+            SolverOptions {
+                min_damping: 0.0,
+                ..Default::default()
+            },
+            "min_damping",
+        ),
+        (
+            SolverOptions {
+                max_mesh_iterations: 0,
+                ..Default::default()
+            },
+            "max_mesh_iterations",
         ),
     ] {
         match opts.validate() {

@@ -58,8 +58,8 @@ fn adaptive_solve_meets_the_tolerance() {
         );
         assert_eq!(
             sol.diagnostics().newton_iterations,
-            2 * sol.diagnostics().mesh_iterations,
-            "linear: one step per solve"
+            sol.diagnostics().mesh_iterations,
+            "linear: one step per mesh solved"
         );
     }
 }

@@ -66,12 +66,25 @@ fn a_resolved_turning_point_converges_at_the_collocation_order() {
         .row(vec![Term::new(Endpoint::end(0), 0, 0, 1.0)], 1.0);
     let domain = Domain::interval(-1.0, 1.0).unwrap();
     let prob = Problem::new(sys, bc, domain.clone()).unwrap();
-    // c = 2 / int_{-1}^{1} exp(-s^2 / (2 eps)) ds, by a 200-panel Gauss rule (exact to rounding).
-    let rule = Basis::gauss(8);
+    // c = 2 / int_{-1}^{1} exp(-s^2 / (2 eps)) ds, by a 200-panel 5-point Gauss rule (exact to
+    // rounding: the panels are 0.01 wide against a layer of width sqrt(eps) = 0.03).
+    let r = (10.0f64 / 7.0).sqrt();
+    let nodes = [
+        -(5.0 + 2.0 * r).sqrt() / 3.0,
+        -(5.0 - 2.0 * r).sqrt() / 3.0,
+        0.0,
+        (5.0 - 2.0 * r).sqrt() / 3.0,
+        (5.0 + 2.0 * r).sqrt() / 3.0,
+    ];
+    let wo = (322.0 - 13.0 * 70f64.sqrt()) / 900.0;
+    let wi = (322.0 + 13.0 * 70f64.sqrt()) / 900.0;
+    let weights = [wo, wi, 128.0 / 225.0, wi, wo];
+    let points: Vec<f64> = nodes.iter().map(|x| 0.5 * (1.0 + x)).collect();
+    let unit_weights: Vec<f64> = weights.iter().map(|w| 0.5 * w).collect();
     let mut integral = 0.0;
     for panel in 0..200 {
         let a = -1.0 + 2.0 * panel as f64 / 200.0;
-        for (t, w) in rule.points().iter().zip(rule.weights()) {
+        for (t, w) in points.iter().zip(&unit_weights) {
             let s = a + 0.01 * t;
             integral += 0.01 * w * (-s * s / (2.0 * eps)).exp();
         }

@@ -1,0 +1,264 @@
+//! Newton on one mesh, from a first iterate transferred from wherever the solve stands; when
+//! Newton fails, the mesh is halved and Newton restarted from the same source (COLNEW's answer to
+//! a start too coarse for the nonlinearity), up to [`SolverOptions::newton_refinements`] times.
+//!
+//! [`SolverOptions::newton_refinements`]: crate::SolverOptions::newton_refinements
+
+use crate::conditions::Conditions;
+use crate::diagnostics::{Diagnostics, NewtonAttempt};
+use crate::discrete::Discrete;
+use crate::error::BvpError;
+use crate::mesh::Mesh;
+use crate::problem::OdeSystem;
+use crate::solution::Solution;
+use crate::solver::{Setup, StateGuess};
+use crate::workspace::Workspace;
+
+/// Where the first iterate on a mesh comes from.
+#[derive(Clone, Copy)]
+pub(crate) enum Source<'a, 'l> {
+    /// Zero (and, for a linear problem, always: one step solves it from anywhere).
+    Zero,
+    /// The caller's guess of the state.
+    Guess(StateGuess<'a>),
+    /// A previous solution.
+    Solution(&'a Solution),
+    /// The solution on another mesh of this solve.
+    Discrete(&'a Discrete<'l>),
+}
+
+/// Newton's record over a solve: iterations and the failed runs.
+#[derive(Default)]
+pub(crate) struct NewtonLog {
+    pub iterations: usize,
+    pub failures: Vec<NewtonAttempt>,
+    pub meshes: usize,
+}
+
+/// Solve on `mesh` from `source`, halving the mesh up to `refinements` times when Newton fails.
+pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
+    setup: &'l Setup<'_, S, C>,
+    mesh: Mesh,
+    params: &[f64],
+    source: Source<'_, 'l>,
+    refinements: usize,
+    ws: &mut Workspace,
+    log: &mut NewtonLog,
+) -> Result<Discrete<'l>, BvpError> {
+    let opts = setup.options;
+    let mut mesh = mesh;
+    let mut tried: Vec<NewtonAttempt> = Vec::new();
+    // The user function's failure, if every attempt ended in one.
+    let mut non_finite: Option<BvpError> = None;
+    let mut all_non_finite = true;
+    for attempt in 0..=refinements {
+        let mut d = Discrete::new(
+            &setup.lay,
+            mesh.clone(),
+            params.to_vec(),
+            opts.linear_solver,
+            ws.take_spare(),
+        );
+        let outcome = if setup.linear {
+            Ok(())
+        } else {
+            initialize(&mut d, setup, source)
+        }
+        .and_then(|()| {
+            d.newton(
+                setup.problem,
+                opts.atol,
+                opts.rtol,
+                opts.max_newton,
+                opts.min_damping,
+            )
+        });
+        log.meshes += 1;
+        match outcome {
+            Ok(report) => {
+                log.iterations += report.iterations;
+                if report.converged {
+                    log.failures.append(&mut tried);
+                    return Ok(d);
+                }
+                tried.push(report.attempt(mesh.intervals()));
+                all_non_finite = false;
+            }
+            // A user function that overflows at an iterate far from the solution: as a
+            // failed Newton run, for a nonlinear problem.
+            Err(e @ BvpError::NonFinite { .. }) if !setup.linear => {
+                tried.push(NewtonAttempt {
+                    intervals: mesh.intervals(),
+                    iterations: 0,
+                    smallest_damping: 1.0,
+                    last_correction: f64::INFINITY,
+                    last_residual: f64::INFINITY,
+                    converged: false,
+                });
+                non_finite = Some(e);
+            }
+            Err(e) => {
+                ws.give_spare(d.into_spare());
+                return Err(e);
+            }
+        }
+        ws.give_spare(d.into_spare());
+        let next = mesh.halved();
+        if attempt == refinements || next.intervals() > opts.max_intervals {
+            break;
+        }
+        mesh = next;
+    }
+    let last = tried.last().cloned().unwrap_or(NewtonAttempt {
+        intervals: mesh.intervals(),
+        iterations: 0,
+        smallest_damping: 1.0,
+        last_correction: f64::INFINITY,
+        last_residual: f64::INFINITY,
+        converged: false,
+    });
+    log.failures.extend(tried.iter().cloned());
+    if all_non_finite {
+        if let Some(e) = non_finite {
+            return Err(e);
+        }
+    }
+    Err(BvpError::NewtonDiverged {
+        iterations: last.iterations,
+        last_correction: last.last_correction,
+        last_residual: last.last_residual,
+        attempts: tried,
+    })
+}
+
+/// Diagnostics of an intermediate solution (used only to evaluate it).
+pub(crate) fn placeholder_diagnostics<S, C>(setup: &Setup<'_, S, C>) -> Diagnostics {
+    Diagnostics {
+        k: setup.options.k,
+        intervals: 0,
+        intervals_per_region: Vec::new(),
+        scaled_error_estimate: f64::INFINITY,
+        error_estimate: Vec::new(),
+        residual: 0.0,
+        newton_iterations: 0,
+        mesh_iterations: 0,
+        condition_estimate: 0.0,
+        attainable_accuracy: 0.0,
+        newton_failures: Vec::new(),
+        solve_seconds: 0.0,
+        atol: setup.options.atol,
+        rtol: setup.options.rtol,
+    }
+}
+
+/// First iterate on `d` from `source`.
+fn initialize<S: OdeSystem, C: Conditions>(
+    d: &mut Discrete<'_>,
+    setup: &Setup<'_, S, C>,
+    source: Source<'_, '_>,
+) -> Result<(), BvpError> {
+    match source {
+        Source::Zero => Ok(()),
+        Source::Discrete(c) if d.mesh == c.mesh.halved() => {
+            interpolate_from(d, c);
+            Ok(())
+        }
+        Source::Discrete(c) => {
+            let sol = Solution::from_discrete(c, placeholder_diagnostics(setup), None);
+            from_solution(d, &sol)
+        }
+        Source::Solution(s) => from_solution(d, s),
+        Source::Guess(g) => from_guess(d, &setup.problem.system, g),
+    }
+}
+
+fn from_solution(d: &mut Discrete<'_>, prev: &Solution) -> Result<(), BvpError> {
+    let lay = d.lay;
+    let (mstar, n, kn, k) = (lay.mstar, lay.n, lay.local(), lay.k());
+    let mut state = vec![0.0; mstar];
+    let mut top = vec![0.0; n];
+    for r in 0..d.mesh.region_count() {
+        for (l, &x) in d.mesh.points(r).iter().enumerate() {
+            let idx = d.region_state[r] + l * mstar;
+            prev.warm(r, x, &mut state, &mut top)?;
+            d.z[idx..idx + mstar].copy_from_slice(&state);
+        }
+    }
+    for q in 0..d.intervals.len() {
+        let iv = d.intervals[q];
+        for s in 0..k {
+            let x = iv.x + iv.h * lay.t.basis.points()[s];
+            prev.warm(iv.region, x, &mut state, &mut top)?;
+            d.w[q * kn + s * n..q * kn + (s + 1) * n].copy_from_slice(&top);
+        }
+    }
+    Ok(())
+}
+
+fn from_guess<S: OdeSystem>(
+    d: &mut Discrete<'_>,
+    sys: &S,
+    guess: StateGuess<'_>,
+) -> Result<(), BvpError> {
+    let lay = d.lay;
+    let (mstar, n, kn, k) = (lay.mstar, lay.n, lay.local(), lay.k());
+    let mut state = vec![0.0; mstar];
+    let mut f = vec![0.0; n];
+    for r in 0..d.mesh.region_count() {
+        for (l, &x) in d.mesh.points(r).iter().enumerate() {
+            let idx = d.region_state[r] + l * mstar;
+            guess(x, r, &mut state);
+            d.z[idx..idx + mstar].copy_from_slice(&state);
+        }
+    }
+    for q in 0..d.intervals.len() {
+        let iv = d.intervals[q];
+        for s in 0..k {
+            let x = iv.x + iv.h * lay.t.basis.points()[s];
+            guess(x, iv.region, &mut state);
+            sys.rhs(x, iv.region, &state, &d.p, &mut f);
+            if f.iter().any(|v| !v.is_finite()) {
+                return Err(BvpError::NonFinite {
+                    function: "rhs",
+                    x,
+                    region: iv.region,
+                });
+            }
+            d.w[q * kn + s * n..q * kn + (s + 1) * n].copy_from_slice(&f);
+        }
+    }
+    Ok(())
+}
+
+/// Iterate on the halved mesh from the coarse solution (exact polynomial restriction).
+pub(crate) fn interpolate_from(fine: &mut Discrete<'_>, coarse: &Discrete<'_>) {
+    let lay = coarse.lay;
+    let (mstar, n, kn) = (lay.mstar, lay.n, lay.local());
+    let mut state = vec![0.0; mstar];
+    let points = lay.t.basis.points();
+    for (q, iv) in coarse.intervals.iter().enumerate() {
+        let zc = &coarse.z[iv.state..iv.state + mstar];
+        let wc = &coarse.w[q * kn..(q + 1) * kn];
+        for half in 0..2 {
+            let fq = 2 * q + half;
+            let fiv = fine.intervals[fq];
+            match lay.sample(0.5 * half as f64) {
+                Some(tab) => lay.state_with(tab, iv.h, zc, wc, &mut state),
+                None => lay.state_at(0.5 * half as f64, iv.h, zc, wc, &mut state),
+            }
+            fine.z[fiv.state..fiv.state + mstar].copy_from_slice(&state);
+            for (s, &t) in points.iter().enumerate() {
+                let tc = 0.5 * (half as f64 + t);
+                for i in 0..n {
+                    let m = lay.orders[i];
+                    fine.w[fq * kn + s * n + i] = lay.derivative_at(tc, iv.h, zc, wc, i, m);
+                }
+            }
+        }
+        // Right end of the subinterval (the region's last state when it is the last one).
+        let last = 2 * q + 1;
+        let fiv = fine.intervals[last];
+        lay.state_at(1.0, iv.h, zc, wc, &mut state);
+        fine.z[fiv.state + mstar..fiv.state + 2 * mstar].copy_from_slice(&state);
+    }
+}

@@ -1,0 +1,64 @@
+//! The returned solution and its diagnostics.
+
+use std::time::Instant;
+
+use crate::checks::Conditioning;
+use crate::conditions::Conditions;
+use crate::converge::NewtonLog;
+use crate::diagnostics::Diagnostics;
+use crate::discrete::Discrete;
+use crate::error::BvpError;
+use crate::estimate::Estimate;
+use crate::mesh::Mesh;
+use crate::problem::OdeSystem;
+use crate::solution::Solution;
+use crate::solver::Setup;
+
+/// The solution on `d` with its diagnostics; `compared` is the other mesh of the estimate (the
+/// coarser one, which a warm start from this solution begins on).
+pub(crate) fn finish<S: OdeSystem, C: Conditions>(
+    setup: &Setup<'_, S, C>,
+    d: &mut Discrete<'_>,
+    est: &Estimate,
+    cond: Conditioning,
+    log: &NewtonLog,
+    clock: Instant,
+    compared: Option<Mesh>,
+) -> Result<Solution, BvpError> {
+    // The residual at the returned solution (Newton's last report is taken before its last
+    // step).
+    let residual = d.residual(setup.problem)?;
+    let diagnostics = diagnostics(setup, d, est, cond, log, residual, clock);
+    Ok(Solution::from_discrete(d, diagnostics, compared))
+}
+
+/// The diagnostics of `d`.
+pub(crate) fn diagnostics<S, C>(
+    setup: &Setup<'_, S, C>,
+    d: &Discrete<'_>,
+    est: &Estimate,
+    cond: Conditioning,
+    log: &NewtonLog,
+    residual: f64,
+    clock: Instant,
+) -> Diagnostics {
+    let opts = setup.options;
+    Diagnostics {
+        k: opts.k,
+        intervals: d.mesh.intervals(),
+        intervals_per_region: (0..d.mesh.region_count())
+            .map(|r| d.mesh.intervals_in(r))
+            .collect(),
+        scaled_error_estimate: est.max_ratio,
+        error_estimate: est.abs.clone(),
+        residual,
+        newton_iterations: log.iterations,
+        mesh_iterations: log.meshes,
+        condition_estimate: cond.estimate,
+        attainable_accuracy: cond.attainable,
+        newton_failures: log.failures.clone(),
+        solve_seconds: clock.elapsed().as_secs_f64(),
+        atol: opts.atol,
+        rtol: opts.rtol,
+    }
+}
