@@ -108,7 +108,7 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
                 return Err(e);
             }
         };
-        let est = estimate(
+        let mut est = estimate(
             false,
             &coarse,
             &fine,
@@ -118,20 +118,29 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
             nested.as_deref(),
         );
         if est.max_ratio <= 1.0 {
-            let outcome = checks::accept(opts, &mut coarse, &mut fine).and_then(|cond| {
-                finish(
-                    setup,
-                    &mut fine,
-                    &est,
-                    cond,
-                    &log,
-                    clock,
-                    Some(coarse.mesh.clone()),
-                )
-            });
-            ws.give_spare(coarse.into_spare());
-            ws.give_spare(fine.into_spare());
-            return outcome;
+            match checks::accept(opts, &mut coarse, &mut fine, &mut est) {
+                Ok(Some(cond)) => {
+                    let outcome = finish(
+                        setup,
+                        &mut fine,
+                        &est,
+                        cond,
+                        &log,
+                        clock,
+                        Some(coarse.mesh.clone()),
+                    );
+                    ws.give_spare(coarse.into_spare());
+                    ws.give_spare(fine.into_spare());
+                    return outcome;
+                }
+                // The rounding floor takes the estimate over the tolerance: refine.
+                Ok(None) => {}
+                Err(e) => {
+                    ws.give_spare(coarse.into_spare());
+                    ws.give_spare(fine.into_spare());
+                    return Err(e);
+                }
+            }
         }
         if let Err(e) = checks::refining(opts, &mut fine) {
             ws.give_spare(coarse.into_spare());

@@ -4,6 +4,7 @@
 
 use crate::discrete::Discrete;
 use crate::error::{BvpError, Singularity};
+use crate::estimate::Estimate;
 use crate::options::SolverOptions;
 
 /// Condition estimates above this are checked for growth under mesh halving.
@@ -25,7 +26,7 @@ const EPS: f64 = f64::EPSILON / 2.0;
 /// probe ([`Discrete::rounding_probe`]). On the thin soft rings of `tests/soft_ring.rs` the
 /// floor so estimated is 4e-11 to 1.1e-10 relative; the errors measured below it reach about
 /// its size at the finest meshes.
-const ROUNDING_SAFETY: f64 = 10.0;
+const ROUNDING_SAFETY: f64 = 3.0;
 
 /// What the conditioning of the accepted system says.
 #[derive(Debug, Clone, Copy)]
@@ -48,12 +49,14 @@ impl Conditioning {
 }
 
 /// Checks at acceptance of `fine` (the halving of `coarse`): growth of the condition estimate
-/// under halving, its size, and whether the tolerance is above the rounding floor.
+/// under halving, its size, and whether the tolerance is above the rounding floor. `Ok(None)`
+/// when the estimate with the rounding floor added no longer meets the tolerance (refine).
 pub(crate) fn accept(
     opts: &SolverOptions,
     coarse: &mut Discrete<'_>,
     fine: &mut Discrete<'_>,
-) -> Result<Conditioning, BvpError> {
+    est: &mut Estimate,
+) -> Result<Option<Conditioning>, BvpError> {
     let cond = fine.condition_estimate();
     if cond > SINGULAR_FLOOR {
         let coarse_cond = coarse.condition_estimate();
@@ -69,11 +72,15 @@ pub(crate) fn accept(
     }
     bounded(opts, fine, cond)?;
     let change = fine.rounding_probe()?;
-    let (worst, requested, attainable) = rounding_floor(opts, fine, &change);
+    let floor: Vec<f64> = change.iter().map(|c| ROUNDING_SAFETY * c).collect();
+    let (_, _, relative) = rounding_floor(opts, fine, &change);
+    let (worst, requested, attainable) = est.floor_ratio(&floor);
     let c = Conditioning {
         estimate: cond,
-        attainable,
+        attainable: relative,
     };
+    // Refining does not lower the floor (it raises it slowly): a floor above the tolerance
+    // is refused here rather than chased.
     if worst > 1.0 {
         return Err(BvpError::Unattainable {
             requested,
@@ -82,7 +89,9 @@ pub(crate) fn accept(
             intervals: fine.mesh.intervals(),
         });
     }
-    Ok(c)
+    // The error is the discretization error plus the rounding error: both must fit.
+    est.add_floor(&floor);
+    Ok((est.max_ratio <= 1.0).then_some(c))
 }
 
 /// From the rounding probe's change per state entry: the largest ratio of

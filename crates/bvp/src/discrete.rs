@@ -482,13 +482,27 @@ impl<'a> Discrete<'a> {
         let lay = self.lay;
         let (mstar, kn) = (lay.mstar, lay.local());
         let eps = f64::EPSILON / 2.0;
+        let np = lay.np;
+        // Condition rows: eps (|dg/dY| |Y| + |dg/dp| |p|) at the current iterate.
+        self.gather_ends();
+        let ny = self.y.len();
         self.rhs.clear();
-        self.rhs.resize(self.g.len(), 0.0);
+        for i in 0..self.g.len() {
+            let mut v = 0.0;
+            for c in 0..ny {
+                v += (self.dgdy[i * ny + c] * self.y[c]).abs();
+            }
+            for q in 0..np {
+                v += (self.dgdp[i * np + q] * self.p[q]).abs();
+            }
+            self.rhs.push(eps * v);
+        }
         if self.solver == LinearSolver::Banded {
             self.rhs.resize(self.rhs.len() + self.links.len(), 0.0);
         }
         let mut v = vec![0.0; kn];
         let mut out = vec![0.0; mstar];
+        let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
         for (q, iv) in self.intervals.iter().enumerate() {
             let b = &self.blocks[q];
             let zl = &self.z[iv.state..iv.state + mstar];
@@ -498,6 +512,21 @@ impl<'a> Discrete<'a> {
                 *vr *= eps;
             }
             crate::local::perturbation_rhs(lay, b, iv.h, &mut v, &mut out);
+            // The continuity rows' own rounding (condensation and elimination),
+            // eps (|z_{l+1}| + |Gamma z_l|) with pseudo-random signs: unlike that of f, it is
+            // not correlated from one subinterval to the next.
+            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
+            for r in 0..mstar {
+                let mut gz = 0.0;
+                for c in 0..mstar {
+                    gz += b.gamma[r * mstar + c] * zl[c];
+                }
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                let sign = if seed & 1 == 0 { 1.0 } else { -1.0 };
+                out[r] += sign * eps * (zr[r].abs() + gz.abs());
+            }
             self.rhs.extend_from_slice(&out);
         }
         let mut d = std::mem::take(&mut self.rhs);

@@ -133,14 +133,15 @@ pub enum BvpError {
         /// [`Start::from_solution`](crate::Start::from_solution) or to use at its accuracy.
         best: Option<Box<Solution>>,
     },
-    /// The tolerance asked for is below what the conditioning of the problem lets double
-    /// precision attain: `attainable` is the estimated rounding error, `condition_estimate *
-    /// eps` relative to the solution's scale, of the equilibrated system.
-    #[error("tolerance {requested:e} is below the attainable accuracy {attainable:.1e} (condition estimate {condition_estimate:.2e} of the equilibrated system on {intervals} subintervals)")]
+    /// The tolerance asked for is below what rounding lets double precision attain at this
+    /// problem's conditioning: `attainable` is the estimated rounding error (ten times the
+    /// response of the solution to a coherent rounding-sized perturbation of every equation,
+    /// see the crate documentation) where it comes closest to the tolerance.
+    #[error("tolerance {requested:.2e} is below twice the attainable accuracy {attainable:.2e} (absolute, at the worst point; condition estimate {condition_estimate:.2e} of the equilibrated system on {intervals} subintervals)")]
     Unattainable {
-        /// The smallest tolerance asked for, relative to the solution's scale.
+        /// The tolerance `atol + rtol |u|` at the worst point (absolute).
         requested: f64,
-        /// The estimated attainable relative accuracy.
+        /// The estimated rounding error there (absolute).
         attainable: f64,
         /// The condition estimate it comes from.
         condition_estimate: f64,

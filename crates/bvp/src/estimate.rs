@@ -25,6 +25,53 @@ pub(crate) struct Estimate {
     /// Largest difference `|fine - coarse|` per state entry over the samples, for the observed
     /// order of the next pass.
     pub diff: Vec<f64>,
+    /// Discretization error estimate per subinterval and state entry (`q * m* + c`), and the
+    /// magnitude of the entry where it was found.
+    err: Vec<f64>,
+    scale: Vec<f64>,
+    /// Which state entries the tolerance controls.
+    controlled: Vec<bool>,
+    atol: f64,
+    rtol: f64,
+}
+
+impl Estimate {
+    /// The largest ratio of the rounding floor alone to the tolerance, over the controlled
+    /// entries and the samples' magnitudes, with the tolerance and the floor (absolute) where
+    /// it is attained.
+    pub fn floor_ratio(&self, floor: &[f64]) -> (f64, f64, f64) {
+        let mstar = floor.len();
+        let (mut worst, mut tol, mut at) = (0.0f64, f64::INFINITY, 0.0);
+        for l in 0..self.err.len() {
+            let c = l % mstar;
+            if self.controlled[c] {
+                let t = self.atol + self.rtol * self.scale[l];
+                if floor[c] / t > worst {
+                    (worst, tol, at) = (floor[c] / t, t, floor[c]);
+                }
+            }
+        }
+        (worst, tol, at)
+    }
+
+    /// Adds the rounding floor `floor[c]` (an absolute error per state entry) to every
+    /// subinterval's estimate and recomputes the ratios: the error of the returned solution is
+    /// its discretization error plus its rounding error.
+    pub fn add_floor(&mut self, floor: &[f64]) {
+        let mstar = floor.len();
+        for (q, r) in self.ratio.iter_mut().enumerate() {
+            *r = 0.0;
+            for c in 0..mstar {
+                if !self.controlled[c] {
+                    continue;
+                }
+                let l = q * mstar + c;
+                let v = (self.err[l] + floor[c]) / (self.atol + self.rtol * self.scale[l]);
+                *r = r.max(v);
+            }
+        }
+        self.max_ratio = self.ratio.iter().fold(0.0f64, |a, &b| a.max(b));
+    }
 }
 
 /// The order assumed for state entry `u_i^(j)` (order `m`, `k` points): the theoretical
@@ -128,6 +175,7 @@ pub(crate) fn estimate(
             orders[c] = assumed_order(theory, k, previous.map(|p| p[c]), diff[c]);
         }
     }
+    let mut err = vec![0.0f64; nint * mstar];
     for q in 0..nint {
         for (i, &m) in lay.orders.iter().enumerate() {
             for j in 0..m {
@@ -142,6 +190,7 @@ pub(crate) fn estimate(
                         two_p - 1.0
                     };
                 abs[i][j] = abs[i][j].max(e);
+                err[q * mstar + c] = e;
                 if controlled.is_some_and(|pairs| !pairs.contains(&(i, j))) {
                     continue;
                 }
@@ -154,12 +203,24 @@ pub(crate) fn estimate(
         }
     }
     let max_ratio = ratio.iter().fold(0.0f64, |a, &b| a.max(b));
+    let mut controlled_entries = vec![false; mstar];
+    for (i, &m) in lay.orders.iter().enumerate() {
+        for j in 0..m {
+            controlled_entries[lay.offsets[i] + j] =
+                controlled.is_none_or(|pairs| pairs.contains(&(i, j)));
+        }
+    }
     Estimate {
         ratio,
         order,
         abs,
         max_ratio,
         diff,
+        err,
+        scale,
+        controlled: controlled_entries,
+        atol,
+        rtol,
     }
 }
 
