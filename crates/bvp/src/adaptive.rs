@@ -20,9 +20,9 @@ use crate::solution::Solution;
 use crate::solver::{Setup, Start};
 use crate::workspace::Workspace;
 
-/// Passes without a new best error after which selection falls back to uniform halving of the
-/// best mesh.
-const STALL_PASSES: usize = 3;
+/// Passes without a new best error, on meshes more than twice as fine as the best one, after
+/// which selection falls back to uniform halving of the best mesh.
+const STALL_PASSES: usize = 2;
 
 /// The best solution reached, for [`BvpError::MeshLimit`].
 struct Best {
@@ -89,20 +89,50 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
     for _pass in 1..=opts.max_mesh_iterations {
         let fine_mesh = coarse.mesh.halved();
         if fine_mesh.intervals() > opts.max_intervals {
+            if best.solution.is_none() {
+                // No pass completed: the converged solution on the finest mesh solved, with
+                // no error estimate.
+                let est = crate::estimate::unknown(&coarse);
+                let cond = checks::Conditioning {
+                    estimate: f64::NAN,
+                    attainable: f64::NAN,
+                };
+                let diag = diagnostics(setup, &coarse, &est, cond, &log, f64::NAN, clock);
+                best.intervals = coarse.mesh.intervals();
+                best.solution = Some(Solution::from_discrete(&coarse, diag, None));
+            }
             ws.give_spare(coarse.into_spare());
             return Err(best.mesh_limit(opts.max_intervals));
         }
         let p = coarse.p.clone();
-        let mut fine = match converge(
+        let fine = converge(
             setup,
-            fine_mesh,
+            fine_mesh.clone(),
             &p,
             Source::Discrete(&coarse),
             0,
             ws,
             &mut log,
-        ) {
+        );
+        let mut fine = match fine {
             Ok(f) => f,
+            // Newton failed on the halving of a mesh it had converged on: the coarse solution
+            // was a poor start (a layer not yet resolved). Start over on the halved mesh from
+            // the original source, halving further if need be.
+            Err(BvpError::NewtonDiverged { .. }) => {
+                ws.give_spare(coarse.into_spare());
+                coarse = converge(
+                    setup,
+                    fine_mesh,
+                    &p,
+                    source,
+                    opts.newton_refinements,
+                    ws,
+                    &mut log,
+                )?;
+                nested = None;
+                continue;
+            }
             Err(e) => {
                 ws.give_spare(coarse.into_spare());
                 return Err(e);
@@ -163,7 +193,9 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
                 )),
                 stalled: 0,
             };
-        } else {
+        } else if fine.mesh.intervals() > 2 * best.intervals {
+            // No better than the best pass on a mesh more than twice as fine: selection is
+            // running away.
             best.stalled += 1;
         }
 

@@ -45,6 +45,9 @@ pub(crate) struct BorderedBand {
     /// its largest entry into `[1, 2)` (exact, and it makes partial pivoting and the condition
     /// estimate independent of how the equations are scaled).
     row_scale: Vec<f64>,
+    /// Column scaling used only by the condition estimate: the estimate is that of `S A D`,
+    /// independent of the units of the unknowns.
+    col_scale: Vec<f64>,
 }
 
 /// Elimination found no usable pivot at this column.
@@ -95,18 +98,37 @@ impl BorderedBand {
     }
 
     /// `||A||_1` of the rows as assembled.
-    fn column_norm1(&self) -> f64 {
-        let mut col = vec![0.0f64; self.unknowns()];
+    /// `||S A D||_1` of the row-equilibrated rows, after choosing the column scaling `D`
+    /// (powers of two bringing each column's largest entry into `[1, 2)`).
+    fn column_norm1(&mut self) -> f64 {
+        let n = self.unknowns();
+        let mut col = vec![0.0f64; n];
+        let mut big = vec![0.0f64; n];
         for r in 0..self.nrows {
             let s = self.start[r];
             for c in s..self.end[r] {
-                col[c] += self.band[r * self.w + c - s].abs();
+                let v = self.band[r * self.w + c - s].abs();
+                col[c] += v;
+                big[c] = big[c].max(v);
             }
             for b in 0..self.nb {
-                col[self.n_band + b] += self.border[r * self.nb + b].abs();
+                let v = self.border[r * self.nb + b].abs();
+                col[self.n_band + b] += v;
+                big[self.n_band + b] = big[self.n_band + b].max(v);
             }
         }
-        col.into_iter().fold(0.0, f64::max)
+        self.col_scale.clear();
+        self.col_scale.extend(big.iter().map(|&m| {
+            if m > 0.0 && m.is_finite() {
+                2f64.powi(-(m.log2().floor() as i32))
+            } else {
+                1.0
+            }
+        }));
+        col.iter()
+            .zip(&self.col_scale)
+            .map(|(c, d)| c * d)
+            .fold(0.0, f64::max)
     }
 
     fn value(&self, r: usize, col: usize) -> f64 {
@@ -354,8 +376,8 @@ impl BorderedBand {
 }
 
 impl BorderedBand {
-    /// Hager–Higham estimate of the 1-norm condition number `||S A||_1 ||(S A)^-1||_1` of the
-    /// row-equilibrated system from the factors (Higham, *Accuracy and Stability of Numerical
+    /// Hager–Higham estimate of the 1-norm condition number `||S A D||_1 ||(S A D)^-1||_1` of
+    /// the row- and column-equilibrated system from the factors (Higham, *Accuracy and Stability of Numerical
     /// Algorithms*, Alg. 15.3); `||S A||_1` is taken before factoring.
     pub fn condition_estimate(&mut self) -> f64 {
         let (n, norm_a) = (self.unknowns(), self.norm1);
@@ -363,11 +385,22 @@ impl BorderedBand {
         crate::condition::condition_1norm(
             n,
             norm_a,
+            // (S A D)^-1 = D^-1 (S A)^-1 and (S A D)^-T = (S A)^-T D^-1.
             |x| {
-                this.borrow_mut().solve_equilibrated(x);
+                let mut b = this.borrow_mut();
+                b.solve_equilibrated(x);
+                for (v, d) in x.iter_mut().zip(&b.col_scale) {
+                    *v /= d;
+                }
                 true
             },
-            |x| this.borrow_mut().solve_transpose_equilibrated(x),
+            |x| {
+                let mut b = this.borrow_mut();
+                for (v, d) in x.iter_mut().zip(&b.col_scale) {
+                    *v /= d;
+                }
+                b.solve_transpose_equilibrated(x)
+            },
         )
     }
 }

@@ -21,6 +21,11 @@ use crate::options::LinearSolver;
 use crate::problem::{OdeSystem, Problem};
 use crate::sparse::SparseSystem;
 
+/// A scaled Newton correction below this that fails the monotonicity test is taken as converged
+/// (at the noise level of the linear algebra): it moves the solution by a tenth of the
+/// tolerance at most.
+const NOISE_LEVEL: f64 = 0.1;
+
 /// What Newton reports, converged or not.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct NewtonReport {
@@ -462,6 +467,11 @@ impl<'a> Discrete<'a> {
                 self.p.copy_from_slice(&p0);
                 lambda *= 0.5;
                 if lambda < min_damping {
+                    // At the noise level: a correction well below the tolerance that no
+                    // longer contracts (rounding, or a finite-difference Jacobian, on an
+                    // ill-conditioned system) means the iterate is as good as the
+                    // discretization can tell; accept it.
+                    report.converged = norm <= NOISE_LEVEL;
                     return Ok(report);
                 }
             }

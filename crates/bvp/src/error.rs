@@ -137,7 +137,7 @@ pub enum BvpError {
     /// problem's conditioning: `attainable` is the estimated rounding error (ten times the
     /// response of the solution to a coherent rounding-sized perturbation of every equation,
     /// see the crate documentation) where it comes closest to the tolerance.
-    #[error("tolerance {requested:.2e} is below twice the attainable accuracy {attainable:.2e} (absolute, at the worst point; condition estimate {condition_estimate:.2e} of the equilibrated system on {intervals} subintervals)")]
+    #[error("tolerance {requested:.2e} is below the attainable accuracy {attainable:.2e} (absolute, at the worst point; condition estimate {condition_estimate:.2e} of the equilibrated system on {intervals} subintervals)")]
     Unattainable {
         /// The tolerance `atol + rtol |u|` at the worst point (absolute).
         requested: f64,

@@ -109,6 +109,24 @@ const SAMPLES: [(f64, usize, f64); 8] = [
 /// (`tests/turning_point.rs`, k = 7).
 const ESTIMATE_SAFETY: f64 = 2.0;
 
+/// An estimate that knows nothing (infinite error) on the mesh of `d`.
+pub(crate) fn unknown(d: &Discrete<'_>) -> Estimate {
+    let lay = d.lay;
+    let nint = d.intervals.len();
+    Estimate {
+        ratio: vec![f64::INFINITY; nint],
+        order: vec![lay.k(); nint],
+        abs: lay.orders.iter().map(|&m| vec![f64::INFINITY; m]).collect(),
+        max_ratio: f64::INFINITY,
+        diff: vec![f64::INFINITY; lay.mstar],
+        err: Vec::new(),
+        scale: Vec::new(),
+        controlled: vec![true; lay.mstar],
+        atol: 0.0,
+        rtol: 0.0,
+    }
+}
+
 /// Compare `coarse` with `fine` (the halved mesh). `previous` is the [`Estimate::diff`] of the
 /// pass whose fine mesh is `coarse`, if there was one.
 pub(crate) fn estimate(
