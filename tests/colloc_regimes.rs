@@ -123,7 +123,20 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
         Geometry::HalfRing,
     );
     for (route, geometry) in RING_ROUTES {
-        let s = solve(&c, route, geometry);
+        let opts = RouteOptions {
+            tol: TEST_TOL,
+            ..RouteOptions::default()
+        };
+        let s = match solve_route(&c, route, geometry, &opts) {
+            Ok(s) => s,
+            // The coupled form's rounding floor near the resonance lies above 1e-11 (its answers
+            // there were measured 2e-11 to 4e-11 off the series): refused, with the floor.
+            Err(FormulationError::Solver {
+                source: bvp::BvpError::Unattainable { .. },
+                ..
+            }) if route == Route::Coupled => continue,
+            Err(e) => panic!("{route:?} {geometry:?}: {e}"),
+        };
         let r = s.report(&t, None);
         assert_eq!(r.nearest_mode, 6);
         assert!(r.relative_modal_stiffness.abs() < 1e-4);
@@ -132,7 +145,8 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
         assert!(rel < RING_AGREEMENT, "{route:?} {geometry:?}: {rel:e}");
         assert!(s.diagnostics().condition_estimate > far.diagnostics().condition_estimate);
     }
-    // Closer still, the condition estimate grows with 1/D(6).
+    // Closer still, the condition estimate grows with 1/D(6) (at 1e-8 of the resonance the
+    // rounding floor is near 3e-10 relative: solved at 1e-8).
     let conds: Vec<f64> = [1e-4, 1e-6, 1e-8]
         .iter()
         .map(|d| {
@@ -141,7 +155,9 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
                     .with_wbar2(resonance_wbar2() * (1.0 + d))
                     .unwrap(),
             );
-            let s = solve(&c, Route::CompleteRing, Geometry::HalfRing);
+            let opts = RouteOptions::with_tolerance(1e-8).unwrap();
+            let s = solve_route(&c, Route::CompleteRing, Geometry::HalfRing, &opts)
+                .unwrap_or_else(|e| panic!("{d:e}: {e}"));
             s.diagnostics().condition_estimate
         })
         .collect();

@@ -4,11 +4,16 @@
 //!
 //! The problem is stated here from its coefficients alone, so that the solver crate stays
 //! independent of the model crate; the reference values are the 40-digit complete-ring values of
-//! `data/reference/dodge-public-cases.json` (first case: the paper's model at 400 rpm).
+//! `data/reference/dodge-public-dense.json` on 998 angles that are not mesh points of any mesh
+//! the solver builds (first case: the paper's model at 400 rpm).
 //!
-//! Run: `cargo bench -p ringstiff-bvp --bench half_ring`. Besides criterion's timings it prints
-//! one line per configuration: `form k tol intervals max_error`, where `max_error` is
-//! `max_theta |z - z_ref| / max_theta |z_ref|` over the reference angles.
+//! Run: `cargo bench -p ringstiff-bvp --bench half_ring -- --warm-up-time 1 --measurement-time 3`.
+//! Besides criterion's timings it prints one line per configuration: `form k tol intervals
+//! max_error`, where `max_error` is `max_theta |z - z_ref| / max_theta |z_ref|` over the 998
+//! angles (and the same for `psi` on the coupled form). Every solve uses one [`Workspace`] held
+//! across iterations, as a caller in a loop would; the group `fresh_workspace` times `solve`,
+//! which builds one per call. The group `dense_eval` times evaluating `z` and `int_0^theta z`
+//! (the exact integral the Eq. 6 routes build `psi` from) at the 998 angles.
 
 use std::time::Duration;
 
@@ -22,12 +27,13 @@ struct Case {
     pstar: f64,
     theta: Vec<f64>,
     z: Vec<f64>,
+    psi: Vec<f64>,
 }
 
 fn reference() -> Case {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../data/reference/dodge-public-cases.json"
+        "/../../data/reference/dodge-public-dense.json"
     );
     let text = std::fs::read_to_string(path).expect("reference file");
     let v: serde_json::Value = serde_json::from_str(&text).expect("reference JSON");
@@ -52,6 +58,12 @@ fn reference() -> Case {
         z: c["z_complete_ring"]
             .as_array()
             .expect("z")
+            .iter()
+            .map(num)
+            .collect(),
+        psi: c["psi_complete_ring"]
+            .as_array()
+            .expect("psi")
             .iter()
             .map(num)
             .collect(),
@@ -212,13 +224,19 @@ fn options(k: usize, tol: f64, pstar: f64) -> SolverOptions {
     .controlling(vec![(0, 0)])
 }
 
-fn max_error(sol: &Solution, c: &Case) -> f64 {
-    let scale = c.z.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    c.theta
-        .iter()
-        .zip(&c.z)
-        .map(|(&t, &z)| (sol.value(t, 0, 0).expect("in domain") - z).abs() / scale)
-        .fold(0.0, f64::max)
+/// `max |u - u_ref| / max |u_ref|` of component `comp` over the dense angles in `[0, pi]`.
+fn max_error(sol: &Solution, c: &Case, comp: usize) -> f64 {
+    let reference = if comp == 0 { &c.z } else { &c.psi };
+    let mut scale = 0.0f64;
+    let mut worst = 0.0f64;
+    for (&t, &r) in c.theta.iter().zip(reference) {
+        if !(0.0..=std::f64::consts::PI).contains(&t) {
+            continue;
+        }
+        scale = scale.max(r.abs());
+        worst = worst.max((sol.value(t, comp, 0).expect("in domain") - r).abs());
+    }
+    worst / scale
 }
 
 fn work_precision(cr: &mut Criterion) {
@@ -230,6 +248,8 @@ fn work_precision(cr: &mut Criterion) {
         .sample_size(20)
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_millis(900));
+    let mut ws = Workspace::new();
+    let start = Start::default();
     for k in 3..=7 {
         for tol in [1e-6, 1e-8, 1e-10] {
             let opts = options(k, tol, case.pstar);
@@ -237,24 +257,78 @@ fn work_precision(cr: &mut Criterion) {
             println!(
                 "work-precision eq6 k={k} tol={tol:e} intervals={} max_error={:.2e}",
                 s.diagnostics().intervals,
-                max_error(&s, &case)
+                max_error(&s, &case, 0)
             );
             group.bench_with_input(BenchmarkId::new(format!("eq6_k{k}"), tol), &opts, |b, o| {
-                b.iter(|| solve(&sixth, o).expect("solve"))
+                b.iter(|| solve_with(&sixth, o, &start, &mut ws).expect("solve"))
             });
             let s = solve(&coupled, &opts).expect("coupled solve");
             println!(
-                "work-precision coupled k={k} tol={tol:e} intervals={} max_error={:.2e}",
+                "work-precision coupled k={k} tol={tol:e} intervals={} max_error={:.2e} psi_error={:.2e}",
                 s.diagnostics().intervals,
-                max_error(&s, &case)
+                max_error(&s, &case, 0),
+                max_error(&s, &case, 1)
             );
             group.bench_with_input(
                 BenchmarkId::new(format!("coupled_k{k}"), tol),
                 &opts,
-                |b, o| b.iter(|| solve(&coupled, o).expect("solve")),
+                |b, o| b.iter(|| solve_with(&coupled, o, &start, &mut ws).expect("solve")),
             );
         }
     }
+    group.finish();
+}
+
+/// `solve` (a fresh workspace per call: the basis tables are rebuilt) against `solve_with`.
+fn fresh_workspace(cr: &mut Criterion) {
+    let case = reference();
+    let coupled = coupled_problem(&case);
+    let mut group = cr.benchmark_group("fresh_workspace");
+    group
+        .sample_size(20)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(900));
+    let opts = options(7, 1e-10, case.pstar);
+    group.bench_function("coupled_k7_1e-10_solve", |b| {
+        b.iter(|| solve(&coupled, &opts).expect("solve"))
+    });
+    group.finish();
+}
+
+/// Dense evaluation at the 998 angles: `z`, and `int_0^theta z` (exact for the piecewise
+/// polynomial), per point.
+fn dense_eval(cr: &mut Criterion) {
+    let case = reference();
+    let sixth = sixth_problem(&case);
+    let sol = solve(&sixth, &options(7, 1e-10, case.pstar)).expect("solve");
+    let thetas: Vec<f64> = case
+        .theta
+        .iter()
+        .copied()
+        .filter(|t| (0.0..=std::f64::consts::PI).contains(t))
+        .collect();
+    let mut group = cr.benchmark_group("dense_eval");
+    group
+        .sample_size(20)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(900))
+        .throughput(criterion::Throughput::Elements(thetas.len() as u64));
+    group.bench_function("eq6_z", |b| {
+        b.iter(|| {
+            thetas
+                .iter()
+                .map(|&t| sol.value(t, 0, 0).expect("value"))
+                .sum::<f64>()
+        })
+    });
+    group.bench_function("eq6_integral_of_z", |b| {
+        b.iter(|| {
+            thetas
+                .iter()
+                .map(|&t| sol.integral_between(0, 0, 0.0, t).expect("integral"))
+                .sum::<f64>()
+        })
+    });
     group.finish();
 }
 
@@ -273,12 +347,19 @@ fn linear_solvers(cr: &mut Criterion) {
             linear_solver: solver,
             ..options(6, 1e-10, case.pstar)
         };
+        let mut ws = Workspace::new();
         group.bench_function(format!("eq6_k6_{solver:?}"), |b| {
-            b.iter(|| solve(&sixth, &opts).expect("solve"))
+            b.iter(|| solve_with(&sixth, &opts, &Start::default(), &mut ws).expect("solve"))
         });
     }
     group.finish();
 }
 
-criterion_group!(benches, work_precision, linear_solvers);
+criterion_group!(
+    benches,
+    work_precision,
+    fresh_workspace,
+    dense_eval,
+    linear_solvers
+);
 criterion_main!(benches);

@@ -24,9 +24,9 @@ const EPS: f64 = f64::EPSILON / 2.0;
 
 /// The rounding floor is `ROUNDING_SAFETY` times the change of the solution under the rounding
 /// probe ([`Discrete::rounding_probe`]). On the thin soft rings of `tests/soft_ring.rs` the
-/// floor so estimated is 4e-11 to 1.1e-10 relative; the errors measured below it reach about
-/// its size at the finest meshes.
-const ROUNDING_SAFETY: f64 = 3.0;
+/// errors measured off the mesh at the finest meshes reach about 1.5 times the probe (3e-12
+/// absolute against an absolute tolerance of 8e-12 near the zeros of `z` and `psi`).
+const ROUNDING_SAFETY: f64 = 2.0;
 
 /// What the conditioning of the accepted system says.
 #[derive(Debug, Clone, Copy)]

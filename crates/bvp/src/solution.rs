@@ -23,6 +23,9 @@ pub struct Solution {
     diagnostics: Diagnostics,
     /// The coarser mesh of the error estimate, where a warm start from this solution begins.
     compared: Option<Mesh>,
+    /// `cumulative[q * n + i]`: integral of `u_i` from the start of subinterval `q`'s region to
+    /// the left end of `q` (exact), so that an integral costs one subinterval's work.
+    cumulative: Vec<f64>,
 }
 
 impl std::fmt::Debug for Solution {
@@ -56,7 +59,28 @@ impl Solution {
         diagnostics: Diagnostics,
         compared: Option<Mesh>,
     ) -> Self {
+        let lay = d.lay;
+        let (n, mstar, kn) = (lay.n, lay.mstar, lay.local());
+        let mut cumulative = vec![0.0; d.intervals.len() * n];
+        for i in 0..n {
+            let mut acc = 0.0;
+            let mut region = usize::MAX;
+            for (q, iv) in d.intervals.iter().enumerate() {
+                if iv.region != region {
+                    region = iv.region;
+                    acc = 0.0;
+                }
+                cumulative[q * n + i] = acc;
+                acc += lay.integral_over(
+                    iv.h,
+                    &d.z[iv.state..iv.state + mstar],
+                    &d.w[q * kn..(q + 1) * kn],
+                    i,
+                );
+            }
+        }
         Self {
+            cumulative,
             lay: d.lay.clone(),
             mesh: d.mesh.clone(),
             intervals: d
@@ -293,17 +317,7 @@ impl Solution {
         let (q, t) = self.locate(region, x)?;
         let kn = self.lay.local();
         let mstar = self.lay.mstar;
-        let mut acc = 0.0;
-        for (p, &(r, _, h, state)) in self.intervals.iter().enumerate().take(q) {
-            if r == region {
-                acc += self.lay.integral_over(
-                    h,
-                    &self.z[state..state + mstar],
-                    &self.w[p * kn..(p + 1) * kn],
-                    component,
-                );
-            }
-        }
+        let mut acc = self.cumulative[q * self.lay.n + component];
         let (_, _, h, state) = self.intervals[q];
         acc += self.lay.partial_integral(
             t,
