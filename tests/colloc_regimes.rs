@@ -146,7 +146,7 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
         assert!(s.diagnostics().condition_estimate > far.diagnostics().condition_estimate);
     }
     // Closer still, the condition estimate grows with 1/D(6) (at 1e-8 of the resonance the
-    // rounding floor is near 3e-10 relative: solved at 1e-8).
+    // rounding floor is above 1e-8 relative: solved at 1e-6).
     let conds: Vec<f64> = [1e-4, 1e-6, 1e-8]
         .iter()
         .map(|d| {
@@ -155,7 +155,7 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
                     .with_wbar2(resonance_wbar2() * (1.0 + d))
                     .unwrap(),
             );
-            let opts = RouteOptions::with_tolerance(1e-8).unwrap();
+            let opts = RouteOptions::with_tolerance(1e-6).unwrap();
             let s = solve_route(&c, Route::CompleteRing, Geometry::HalfRing, &opts)
                 .unwrap_or_else(|e| panic!("{d:e}: {e}"));
             s.diagnostics().condition_estimate

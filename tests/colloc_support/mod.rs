@@ -2,7 +2,9 @@
 #![allow(dead_code)]
 
 use analytic::{Eq15, RingClosed, RingSeries};
-use shell::formulations::{solve_route, Geometry, RingSolution, Route, RouteOptions};
+use shell::formulations::{
+    solve_route, FormulationError, Geometry, RingSolution, Route, RouteOptions,
+};
 use shell::{Coefficients, Groups};
 use std::f64::consts::PI;
 
@@ -41,7 +43,23 @@ pub fn solve(c: &Coefficients, route: Route, geometry: Geometry) -> RingSolution
         tol: TEST_TOL,
         ..RouteOptions::default()
     };
-    solve_route(c, route, geometry, &opts).unwrap_or_else(|e| panic!("{route:?} {geometry:?}: {e}"))
+    match solve_route(c, route, geometry, &opts) {
+        Ok(s) => s,
+        // Some rings' rounding floor lies near 1e-11 (the solver refuses a tolerance below
+        // it): solve at three times the tolerance, still a decade inside the agreements.
+        Err(FormulationError::Solver {
+            source: bvp::BvpError::Unattainable { .. },
+            ..
+        }) => {
+            let opts = RouteOptions {
+                tol: 3.0 * TEST_TOL,
+                ..opts
+            };
+            solve_route(c, route, geometry, &opts)
+                .unwrap_or_else(|e| panic!("{route:?} {geometry:?}: {e}"))
+        }
+        Err(e) => panic!("{route:?} {geometry:?}: {e}"),
+    }
 }
 
 pub fn z_of(s: &RingSolution, t: &[f64]) -> Vec<f64> {

@@ -255,8 +255,9 @@ fn work_precision(cr: &mut Criterion) {
             let opts = options(k, tol, case.pstar);
             let s = solve(&sixth, &opts).expect("eq6 solve");
             println!(
-                "work-precision eq6 k={k} tol={tol:e} intervals={} max_error={:.2e}",
+                "work-precision eq6 k={k} tol={tol:e} intervals={} solved={} max_error={:.2e}",
                 s.diagnostics().intervals,
+                s.diagnostics().intervals_solved,
                 max_error(&s, &case, 0)
             );
             group.bench_with_input(BenchmarkId::new(format!("eq6_k{k}"), tol), &opts, |b, o| {
@@ -264,8 +265,9 @@ fn work_precision(cr: &mut Criterion) {
             });
             let s = solve(&coupled, &opts).expect("coupled solve");
             println!(
-                "work-precision coupled k={k} tol={tol:e} intervals={} max_error={:.2e} psi_error={:.2e}",
+                "work-precision coupled k={k} tol={tol:e} intervals={} solved={} max_error={:.2e} psi_error={:.2e}",
                 s.diagnostics().intervals,
+                s.diagnostics().intervals_solved,
                 max_error(&s, &case, 0),
                 max_error(&s, &case, 1)
             );

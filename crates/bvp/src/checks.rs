@@ -24,9 +24,10 @@ const EPS: f64 = f64::EPSILON / 2.0;
 
 /// The rounding floor is `ROUNDING_SAFETY` times the change of the solution under the rounding
 /// probe ([`Discrete::rounding_probe`]). On the thin soft rings of `tests/soft_ring.rs` the
-/// errors measured off the mesh at the finest meshes reach about 1.5 times the probe (3e-12
-/// absolute against an absolute tolerance of 8e-12 near the zeros of `z` and `psi`).
-const ROUNDING_SAFETY: f64 = 2.0;
+/// errors measured off the mesh reach about six times the probe where the rounding dominates
+/// (an Ok answer with 1.16 times its tolerance was seen with a factor 3: 1e-11 absolute
+/// against an absolute tolerance of 8e-12 near the zero of `z` at `pi`).
+const ROUNDING_SAFETY: f64 = 6.0;
 
 /// What the conditioning of the accepted system says.
 #[derive(Debug, Clone, Copy)]

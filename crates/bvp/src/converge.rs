@@ -33,6 +33,7 @@ pub(crate) struct NewtonLog {
     pub iterations: usize,
     pub failures: Vec<NewtonAttempt>,
     pub meshes: usize,
+    pub solved: usize,
 }
 
 /// Solve on `mesh` from `source`, halving the mesh up to `refinements` times when Newton fails.
@@ -74,6 +75,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
             )
         });
         log.meshes += 1;
+        log.solved += mesh.intervals();
         match outcome {
             Ok(report) => {
                 log.iterations += report.iterations;
@@ -142,6 +144,7 @@ pub(crate) fn placeholder_diagnostics<S, C>(setup: &Setup<'_, S, C>) -> Diagnost
         residual: 0.0,
         newton_iterations: 0,
         mesh_iterations: 0,
+        intervals_solved: 0,
         condition_estimate: 0.0,
         attainable_accuracy: 0.0,
         newton_failures: Vec::new(),

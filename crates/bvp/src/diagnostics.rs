@@ -73,6 +73,9 @@ pub struct Diagnostics {
     pub newton_iterations: usize,
     /// Meshes solved (each after the first compared with its predecessor).
     pub mesh_iterations: usize,
+    /// Subintervals over all meshes solved: the work of the solve.
+    #[serde(default)]
+    pub intervals_solved: usize,
     /// 1-norm condition estimate of the final condensed collocation system, after row
     /// equilibration.
     pub condition_estimate: f64,
@@ -93,10 +96,11 @@ impl fmt::Display for Diagnostics {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "k = {}, {} subintervals after {} meshes and {} Newton iterations; error estimate {:.2e} of the tolerance (atol {:.1e}, rtol {:.1e}); condition estimate {:.2e}, attainable {:.1e}; residual {:.2e}; {:.1} us",
+            "k = {}, {} subintervals after {} meshes ({} subintervals solved) and {} Newton iterations; error estimate {:.2e} of the tolerance (atol {:.1e}, rtol {:.1e}); condition estimate {:.2e}, attainable {:.1e}; residual {:.2e}; {:.1} us",
             self.k,
             self.intervals,
             self.mesh_iterations,
+            self.intervals_solved,
             self.newton_iterations,
             self.scaled_error_estimate,
             self.atol,

@@ -524,7 +524,8 @@ impl<'a> Discrete<'a> {
             crate::local::perturbation_rhs(lay, b, iv.h, &mut v, &mut out);
             // The continuity rows' own rounding (condensation and elimination),
             // eps (|z_{l+1}| + |Gamma z_l|) with pseudo-random signs: unlike that of f, it is
-            // not correlated from one subinterval to the next.
+            // not correlated from one subinterval to the next. (`|Gamma| |z_l|` instead, to
+            // cover cancellation in forming `Gamma`, was measured 40 times too pessimistic.)
             let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
             for r in 0..mstar {
                 let mut gz = 0.0;

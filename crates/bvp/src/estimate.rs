@@ -154,7 +154,8 @@ pub(crate) fn estimate(
     for (q, iv) in coarse.intervals.iter().enumerate() {
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
-        for &(t, half, tf) in &SAMPLES {
+        for (sample, &(t, half, tf)) in SAMPLES.iter().enumerate() {
+            let first_sample = sample == 0;
             match lay.sample(t) {
                 Some(tab) => lay.state_with(tab, iv.h, zc, wc, &mut vc),
                 None => lay.state_at(t, iv.h, zc, wc, &mut vc),
@@ -170,14 +171,16 @@ pub(crate) fn estimate(
             }
             for c in 0..mstar {
                 let dv = (vf[c] - vc[c]).abs();
-                // The tolerance is met where the ratio of error to atol + rtol |u| is; keep
-                // the worst sample's difference and magnitude together.
+                // The largest difference and the smallest magnitude over the subinterval's
+                // samples: the tolerance must hold at every point, also between samples near
+                // a zero of u (the soft ring's z and psi), where it is atol.
                 let l = q * mstar + c;
-                let old = local[l] / (atol + rtol * scale[l]);
-                if dv / (atol + rtol * vf[c].abs()) >= old {
-                    local[l] = dv;
-                    scale[l] = vf[c].abs();
-                }
+                local[l] = local[l].max(dv);
+                scale[l] = if first_sample {
+                    vf[c].abs()
+                } else {
+                    scale[l].min(vf[c].abs())
+                };
                 diff[c] = diff[c].max(dv);
             }
         }

@@ -54,6 +54,7 @@ pub(crate) fn diagnostics<S, C>(
         residual,
         newton_iterations: log.iterations,
         mesh_iterations: log.meshes,
+        intervals_solved: log.solved,
         condition_estimate: cond.estimate,
         attainable_accuracy: cond.attainable,
         newton_failures: log.failures.clone(),

@@ -37,25 +37,48 @@ pub(crate) struct Tables {
     pub samples: Vec<PointTable>,
     /// `j_next[m * k + s] = J_(m+1)(1, s)`, `m <= max m`: integrals of the solution.
     pub j_next: Vec<f64>,
+    /// Chebyshev series of the basis pieces, for dense evaluation (built on first use).
+    cheb: std::sync::OnceLock<crate::dense::ChebTables>,
+    mmax: usize,
 }
 
 impl Tables {
+    /// The Chebyshev tables of dense evaluation.
+    pub fn cheb(&self) -> &crate::dense::ChebTables {
+        self.cheb
+            .get_or_init(|| crate::dense::ChebTables::new(&self.basis, self.mmax))
+    }
+
     pub(crate) fn new(k: usize, mmax: usize) -> Tables {
         let basis = Basis::gauss_for_order(k, mmax);
         let t = basis.points().to_vec();
+        // J_q(t, s) for every q <= max m + 1 at once: one pass of the quadrature per (t, s).
+        let all_q = |tp: f64, s: usize| -> Vec<f64> {
+            let mut unit = vec![0.0; k];
+            unit[s] = 1.0;
+            let mut out = vec![0.0; mmax + 2];
+            out[0] = basis.lagrange(tp, s);
+            basis.integrals_of_interpolant(&unit, tp, mmax + 1, &mut out[1..]);
+            out
+        };
+        let at_points: Vec<Vec<Vec<f64>>> = t
+            .iter()
+            .map(|&tr| (0..k).map(|s| all_q(tr, s)).collect())
+            .collect();
+        let at_one: Vec<Vec<f64>> = (0..k).map(|s| all_q(1.0, s)).collect();
         let jt = (0..=mmax)
             .map(|q| {
                 let mut v = vec![0.0; k * k];
                 for r in 0..k {
                     for s in 0..k {
-                        v[r * k + s] = basis.integral(q, t[r], s);
+                        v[r * k + s] = at_points[r][s][q];
                     }
                 }
                 v
             })
             .collect();
         let j1 = (0..=mmax)
-            .map(|q| (0..k).map(|s| basis.integral(q, 1.0, s)).collect())
+            .map(|q| (0..k).map(|s| at_one[s][q]).collect())
             .collect();
         let tt = t
             .iter()
@@ -63,20 +86,25 @@ impl Tables {
             .collect();
         let samples = SAMPLE_POINTS
             .iter()
-            .map(|&ts| PointTable {
-                t: ts,
-                taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
-                j: (0..=mmax)
-                    .flat_map(|q| (0..k).map(move |s| (q, s)))
-                    .map(|(q, s)| basis.integral(q, ts, s))
-                    .collect(),
+            .map(|&ts| {
+                let per_s: Vec<Vec<f64>> = (0..k).map(|s| all_q(ts, s)).collect();
+                PointTable {
+                    t: ts,
+                    taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
+                    j: (0..=mmax)
+                        .flat_map(|q| (0..k).map(move |s| (q, s)))
+                        .map(|(q, s)| per_s[s][q])
+                        .collect(),
+                }
             })
             .collect();
         let j_next = (0..=mmax)
             .flat_map(|m| (0..k).map(move |s| (m, s)))
-            .map(|(m, s)| basis.integral(m + 1, 1.0, s))
+            .map(|(m, s)| at_one[s][m + 1])
             .collect();
         Tables {
+            cheb: std::sync::OnceLock::new(),
+            mmax,
             j_next,
             basis,
             jt,
@@ -200,6 +228,7 @@ impl Layout {
 
     /// Integral of `u_i` from the left end of a subinterval of length `h` to `t` in `[0, 1]`
     /// of it: `h [sum_p z_p h^p t^(p+1) / (p+1)! + h^m sum_s w_s J_(m+1)(t, s)]`.
+    #[cfg(test)]
     pub fn partial_integral(&self, t: f64, h: f64, z: &[f64], w: &[f64], i: usize) -> f64 {
         let m = self.orders[i];
         let off = self.offsets[i];

@@ -20,16 +20,29 @@
 //! system in the mesh states, bordered by the parameters and by copies of the end values that
 //! non-separated conditions need; it is factored by band LU with partial pivoting (default,
 //! [`LinearSolver::Banded`]) or by faer's sparse LU ([`LinearSolver::SparseLu`], whose symbolic
-//! analysis is reused across Newton steps on a mesh). Newton is damped with Deuflhard's affine-invariant
-//! monotonicity test; a problem declared linear is solved in one step. The error is estimated by
-//! mesh halving, per component and derivative (or only those in [`SolverOptions::controlled`]), and
-//! the mesh is chosen by equidistributing it.
+//! analysis is reused across Newton steps on a mesh). The band system is row-equilibrated (powers
+//! of two) before factoring. Newton is damped with Deuflhard's affine-invariant monotonicity
+//! test; when it fails on a mesh, the mesh is halved and Newton restarted
+//! ([`SolverOptions::newton_refinements`]); a problem declared linear is solved in one step.
+//!
+//! The error is estimated by mesh halving, per component and derivative (or only those in
+//! [`SolverOptions::controlled`]): the theoretical order `min(k + m_i - j, 2k)` is used only once
+//! a previous pass on the twice coarser mesh confirms it (otherwise the stage order `k`, or the
+//! observed order if lower). A rounding probe (the response of the solution to an `eps`-sized
+//! perturbation of every equation, solved with the factors) adds a rounding floor to the
+//! estimate; a tolerance below it is refused with [`BvpError::Unattainable`]. Each pass either
+//! solves an equidistributed new mesh or halves the finer mesh again (reusing its solution,
+//! whichever is cheaper); selection that stops converging falls back to uniform halving.
+//! Continuation over a parameter is [`continuation`]. A [`Workspace`] keeps buffers and basis
+//! tables between solves (one per thread).
 //!
 //! ## Main types
 //! - [`OdeSystem`] (or [`FnSystem`] for closures): orders, `f`, optional Jacobian.
 //! - [`Conditions`]: [`LinearConditions`] as sparse rows, or any residual ([`FnConditions`]).
 //! - [`Domain`] with interfaces, [`Problem`], [`SolverOptions`], [`Start`] for warm starts.
 //! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; [`Diagnostics`].
+//! - [`solve`], [`solve_from`], [`solve_with`] (explicit [`Workspace`]), [`solve_on_mesh`],
+//!   [`continuation`].
 //! - [`BvpError`]: every failure, typed, carrying its values.
 //!
 //! ## Example: a fourth-order beam
@@ -57,7 +70,9 @@
 //! ## Limitations
 //! - Conditions act at region ends only (interior points are interfaces: add a breakpoint).
 //! - Singular problems (e.g. a coefficient blowing up at an end) are not treated specially.
-//! - `k <= 7`; tolerances below about `1e-14` relative are refused.
+//! - `k <= 7`; any orders `m_i >= 1` (the basis quadrature has `max(8, ceil((k + max m + 1) / 2))`
+//!   nodes, exact for every repeated integral used); tolerances below about `1e-14` relative, or
+//!   below the rounding floor of the problem, are refused.
 //!
 //! ## References
 //! - U. Ascher, J. Christiansen, R. D. Russell, *A collocation solver for mixed order systems of
@@ -82,6 +97,7 @@ mod condition;
 mod conditions;
 mod continuation;
 mod converge;
+mod dense;
 mod dense_lu;
 mod diagnostics;
 mod discrete;

@@ -26,6 +26,8 @@ pub struct Solution {
     /// `cumulative[q * n + i]`: integral of `u_i` from the start of subinterval `q`'s region to
     /// the left end of `q` (exact), so that an integral costs one subinterval's work.
     cumulative: Vec<f64>,
+    /// Chebyshev series per subinterval ([`crate::dense`]), built on the first evaluation.
+    series: std::sync::OnceLock<Vec<f64>>,
 }
 
 impl std::fmt::Debug for Solution {
@@ -80,6 +82,7 @@ impl Solution {
             }
         }
         Self {
+            series: std::sync::OnceLock::new(),
             cumulative,
             lay: d.lay.clone(),
             mesh: d.mesh.clone(),
@@ -94,6 +97,42 @@ impl Solution {
             diagnostics,
             compared,
         }
+    }
+
+    /// Every subinterval's Chebyshev series, built once.
+    fn series(&self) -> &[f64] {
+        self.series.get_or_init(|| {
+            let mstar = self.lay.mstar;
+            let kn = self.lay.local();
+            let mut out = Vec::with_capacity(self.intervals.len() * self.series_stride());
+            for (q, &(_, _, h, state)) in self.intervals.iter().enumerate() {
+                crate::dense::interval_series(
+                    &self.lay,
+                    h,
+                    &self.z[state..state + mstar],
+                    &self.w[q * kn..(q + 1) * kn],
+                    &mut out,
+                );
+            }
+            out
+        })
+    }
+
+    fn series_stride(&self) -> usize {
+        let len = self.lay.t.cheb().len;
+        self.lay.orders.iter().map(|m| (m + 2) * len).sum()
+    }
+
+    /// Series `slot` (0: integral from the left end, `1 + j`: derivative `j`) of `component`
+    /// on subinterval `q`.
+    fn piece(&self, q: usize, component: usize, slot: usize) -> &[f64] {
+        let len = self.lay.t.cheb().len;
+        let before: usize = self.lay.orders[..component]
+            .iter()
+            .map(|m| (m + 2) * len)
+            .sum();
+        let base = q * self.series_stride() + before + slot * len;
+        &self.series()[base..base + len]
     }
 
     /// The mesh a warm start from this solution begins on: the coarser mesh of its error
@@ -185,11 +224,10 @@ impl Solution {
             });
         }
         let (q, t) = self.locate(region, x)?;
-        let (_, _, h, state) = self.intervals[q];
-        let kn = self.lay.local();
-        let z = &self.z[state..state + self.lay.mstar];
-        let w = &self.w[q * kn..(q + 1) * kn];
-        Ok(self.lay.derivative_at(t, h, z, w, component, derivative))
+        Ok(crate::dense::clenshaw(
+            self.piece(q, component, 1 + derivative),
+            t,
+        ))
     }
 
     /// `u_component^(derivative)(x)`; at an interface, the right-hand limit.
@@ -315,18 +353,8 @@ impl Solution {
             });
         }
         let (q, t) = self.locate(region, x)?;
-        let kn = self.lay.local();
-        let mstar = self.lay.mstar;
-        let mut acc = self.cumulative[q * self.lay.n + component];
-        let (_, _, h, state) = self.intervals[q];
-        acc += self.lay.partial_integral(
-            t,
-            h,
-            &self.z[state..state + mstar],
-            &self.w[q * kn..(q + 1) * kn],
-            component,
-        );
-        Ok(acc)
+        Ok(self.cumulative[q * self.lay.n + component]
+            + crate::dense::clenshaw(self.piece(q, component, 0), t))
     }
 
     /// Internal: the pieces needed to warm-start another solve.
