@@ -253,29 +253,39 @@ fn work_precision(cr: &mut Criterion) {
     for k in 3..=7 {
         for tol in [1e-6, 1e-8, 1e-10] {
             let opts = options(k, tol, case.pstar);
-            let s = solve(&sixth, &opts).expect("eq6 solve");
-            println!(
-                "work-precision eq6 k={k} tol={tol:e} intervals={} solved={} max_error={:.2e}",
-                s.diagnostics().intervals,
-                s.diagnostics().intervals_solved,
-                max_error(&s, &case, 0)
-            );
-            group.bench_with_input(BenchmarkId::new(format!("eq6_k{k}"), tol), &opts, |b, o| {
-                b.iter(|| solve_with(&sixth, o, &start, &mut ws).expect("solve"))
-            });
-            let s = solve(&coupled, &opts).expect("coupled solve");
-            println!(
-                "work-precision coupled k={k} tol={tol:e} intervals={} solved={} max_error={:.2e} psi_error={:.2e}",
-                s.diagnostics().intervals,
-                s.diagnostics().intervals_solved,
-                max_error(&s, &case, 0),
-                max_error(&s, &case, 1)
-            );
-            group.bench_with_input(
-                BenchmarkId::new(format!("coupled_k{k}"), tol),
-                &opts,
-                |b, o| b.iter(|| solve_with(&coupled, o, &start, &mut ws).expect("solve")),
-            );
+            match solve(&sixth, &opts) {
+                Ok(s) => {
+                    println!(
+                        "work-precision eq6 k={k} tol={tol:e} intervals={} solved={} max_error={:.2e}",
+                        s.diagnostics().intervals,
+                        s.diagnostics().intervals_solved,
+                        max_error(&s, &case, 0)
+                    );
+                    group.bench_with_input(
+                        BenchmarkId::new(format!("eq6_k{k}"), tol),
+                        &opts,
+                        |b, o| b.iter(|| solve_with(&sixth, o, &start, &mut ws).expect("solve")),
+                    );
+                }
+                Err(e) => println!("work-precision eq6 k={k} tol={tol:e} refused: {e}"),
+            }
+            match solve(&coupled, &opts) {
+                Ok(s) => {
+                    println!(
+                        "work-precision coupled k={k} tol={tol:e} intervals={} solved={} max_error={:.2e} psi_error={:.2e}",
+                        s.diagnostics().intervals,
+                        s.diagnostics().intervals_solved,
+                        max_error(&s, &case, 0),
+                        max_error(&s, &case, 1)
+                    );
+                    group.bench_with_input(
+                        BenchmarkId::new(format!("coupled_k{k}"), tol),
+                        &opts,
+                        |b, o| b.iter(|| solve_with(&coupled, o, &start, &mut ws).expect("solve")),
+                    );
+                }
+                Err(e) => println!("work-precision coupled k={k} tol={tol:e} refused: {e}"),
+            }
         }
     }
     group.finish();

@@ -86,6 +86,7 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
     let mut uniform = false;
     // The differences of the last pass, when its fine mesh is the coarse mesh of this one.
     let mut nested: Option<Vec<f64>> = None;
+    let mut last_ratio = f64::INFINITY;
     for _pass in 1..=opts.max_mesh_iterations {
         let fine_mesh = coarse.mesh.halved();
         if fine_mesh.intervals() > opts.max_intervals {
@@ -172,11 +173,16 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
                 }
             }
         }
-        if let Err(e) = checks::refining(opts, &mut fine) {
-            ws.give_spare(coarse.into_spare());
-            ws.give_spare(fine.into_spare());
-            return Err(e);
+        // The conditioning check before refining, off the path of a pass that cut the error
+        // well (a singular problem's misses do not fall fourfold per pass).
+        if est.max_ratio > 0.25 * last_ratio {
+            if let Err(e) = checks::refining(opts, &mut fine) {
+                ws.give_spare(coarse.into_spare());
+                ws.give_spare(fine.into_spare());
+                return Err(e);
+            }
         }
+        last_ratio = est.max_ratio;
         if est.max_ratio < best.ratio {
             let cond = checks::Conditioning {
                 estimate: f64::NAN,
