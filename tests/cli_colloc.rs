@@ -120,7 +120,7 @@ fn tol_and_k_reach_the_solver() {
         "colloc-ring",
         "--half-ring",
         "--tol",
-        "1e-12",
+        "1e-10",
         "--k",
         "4",
         "--json",
