@@ -55,10 +55,42 @@ pub fn solve(c: &Coefficients, method: Method, geometry: Geometry) -> Solved {
 }
 
 /// The collocation solution of a collocation method.
+///
+/// Some rings' rounding floor lies near or above 1e-11, and the solver refuses a tolerance below
+/// it (`bvp::BvpError::Unattainable`, carrying the attainable figure). Those are solved again at
+/// 1.5 times the attainable tolerance, as long as that stays a factor 2 inside the agreement the
+/// tests assert of the method ([`DODGE_AGREEMENT`] for the Dodge closure, [`RING_AGREEMENT`]
+/// otherwise: the references the agreement is taken against are exact to rounding, so the
+/// agreement is the solver's own error); beyond that the refusal is a test failure.
 pub fn collocation(c: &Coefficients, method: Method, geometry: Geometry) -> RingSolution {
     let f = Formulation::of(method).expect("a collocation method");
-    formulations::solve(c, f, &options(geometry).collocation)
-        .unwrap_or_else(|e| panic!("{method} {geometry:?}: {e}"))
+    let opts = options(geometry).collocation;
+    match formulations::solve(c, f, &opts) {
+        Ok(s) => s,
+        Err(formulations::FormulationError::Solver {
+            source:
+                bvp::BvpError::Unattainable {
+                    requested,
+                    attainable,
+                    ..
+                },
+            ..
+        }) => {
+            let agreement = if method.is_dodge_closure() {
+                DODGE_AGREEMENT
+            } else {
+                RING_AGREEMENT
+            };
+            let tol = 1.5 * opts.tol * attainable / requested;
+            assert!(
+                tol <= agreement / 2.0,
+                "{method} {geometry:?}: attainable tolerance {tol:e} too coarse for the agreement {agreement:e}"
+            );
+            formulations::solve(c, f, &CollocationOptions { tol, ..opts })
+                .unwrap_or_else(|e| panic!("{method} {geometry:?} at tol {tol:e}: {e}"))
+        }
+        Err(e) => panic!("{method} {geometry:?}: {e}"),
+    }
 }
 
 /// `z` of a response at the angles.

@@ -22,6 +22,71 @@ pub(crate) struct Estimate {
     pub abs: Vec<Vec<f64>>,
     /// Overall maximum of `ratio`.
     pub max_ratio: f64,
+    /// Largest difference `|fine - coarse|` per state entry over the samples, for the observed
+    /// order of the next pass.
+    pub diff: Vec<f64>,
+    /// Discretization error estimate per subinterval and state entry (`q * m* + c`), and the
+    /// magnitude of the entry where it was found.
+    err: Vec<f64>,
+    scale: Vec<f64>,
+    /// Which state entries the tolerance controls.
+    controlled: Vec<bool>,
+    atol: f64,
+    rtol: f64,
+}
+
+impl Estimate {
+    /// The largest ratio of the rounding floor alone to the tolerance, over the controlled
+    /// entries and the samples' magnitudes, with the tolerance and the floor (absolute) where
+    /// it is attained.
+    pub fn floor_ratio(&self, floor: &[f64]) -> (f64, f64, f64) {
+        let mstar = floor.len();
+        let (mut worst, mut tol, mut at) = (0.0f64, f64::INFINITY, 0.0);
+        for l in 0..self.err.len() {
+            let c = l % mstar;
+            if self.controlled[c] {
+                let t = self.atol + self.rtol * self.scale[l];
+                if floor[c] / t > worst {
+                    (worst, tol, at) = (floor[c] / t, t, floor[c]);
+                }
+            }
+        }
+        (worst, tol, at)
+    }
+
+    /// Adds the rounding floor `floor[c]` (an absolute error per state entry) to every
+    /// subinterval's estimate and recomputes the ratios: the error of the returned solution is
+    /// its discretization error plus its rounding error.
+    pub fn add_floor(&mut self, floor: &[f64]) {
+        let mstar = floor.len();
+        for (q, r) in self.ratio.iter_mut().enumerate() {
+            *r = 0.0;
+            for c in 0..mstar {
+                if !self.controlled[c] {
+                    continue;
+                }
+                let l = q * mstar + c;
+                let v = (self.err[l] + floor[c]) / (self.atol + self.rtol * self.scale[l]);
+                *r = r.max(v);
+            }
+        }
+        self.max_ratio = self.ratio.iter().fold(0.0f64, |a, &b| a.max(b));
+    }
+}
+
+/// The order assumed for state entry `u_i^(j)` (order `m`, `k` points): the theoretical
+/// `p = min(k + m - j, 2k)` when the previous pass (on the mesh half as fine, nested) confirms
+/// it, or the order observed over the two passes if lower (at least 1); without a previous pass,
+/// `min(p, k)`, the stage order to which stiff problems reduce collocation (Prothero and
+/// Robinson; Hairer and Wanner, *Solving ODEs II*, IV.15). `tests/soft_ring.rs` has a nearly
+/// inextensible ring whose error falls like `h^5` at `k = 7` on coarse meshes, where the
+/// theoretical `h^11` made the halving estimate 30 times too small.
+fn assumed_order(theory: usize, k: usize, previous: Option<f64>, diff: f64) -> f64 {
+    match previous {
+        Some(prev) if prev > 0.0 && diff > 0.0 => (prev / diff).log2().clamp(1.0, theory as f64),
+        Some(_) => theory as f64,
+        None => theory.min(k) as f64,
+    }
 }
 
 /// Sample points `(t on the coarse subinterval, which fine half, t on that half)`: the eight
@@ -44,7 +109,26 @@ const SAMPLES: [(f64, usize, f64); 8] = [
 /// (`tests/turning_point.rs`, k = 7).
 const ESTIMATE_SAFETY: f64 = 2.0;
 
-/// Compare `coarse` with `fine` (the halved mesh).
+/// An estimate that knows nothing (infinite error) on the mesh of `d`.
+pub(crate) fn unknown(d: &Discrete<'_>) -> Estimate {
+    let lay = d.lay;
+    let nint = d.intervals.len();
+    Estimate {
+        ratio: vec![f64::INFINITY; nint],
+        order: vec![lay.k(); nint],
+        abs: lay.orders.iter().map(|&m| vec![f64::INFINITY; m]).collect(),
+        max_ratio: f64::INFINITY,
+        diff: vec![f64::INFINITY; lay.mstar],
+        err: Vec::new(),
+        scale: Vec::new(),
+        controlled: vec![true; lay.mstar],
+        atol: 0.0,
+        rtol: 0.0,
+    }
+}
+
+/// Compare `coarse` with `fine` (the halved mesh). `previous` is the [`Estimate::diff`] of the
+/// pass whose fine mesh is `coarse`, if there was one.
 pub(crate) fn estimate(
     for_coarse: bool,
     coarse: &Discrete<'_>,
@@ -52,6 +136,7 @@ pub(crate) fn estimate(
     atol: f64,
     rtol: f64,
     controlled: Option<&[(usize, usize)]>,
+    previous: Option<&[f64]>,
 ) -> Estimate {
     let lay = coarse.lay;
     let (mstar, kn) = (lay.mstar, lay.local());
@@ -62,10 +147,15 @@ pub(crate) fn estimate(
     let mut abs: Vec<Vec<f64>> = lay.orders.iter().map(|&m| vec![0.0; m]).collect();
     let mut vc = vec![0.0; mstar];
     let mut vf = vec![0.0; mstar];
+    // Pass 1: the largest difference per subinterval and state entry, and over the mesh.
+    let mut local = vec![0.0f64; nint * mstar];
+    let mut scale = vec![0.0f64; nint * mstar];
+    let mut diff = vec![0.0f64; mstar];
     for (q, iv) in coarse.intervals.iter().enumerate() {
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
-        for &(t, half, tf) in &SAMPLES {
+        for (sample, &(t, half, tf)) in SAMPLES.iter().enumerate() {
+            let first_sample = sample == 0;
             match lay.sample(t) {
                 Some(tab) => lay.state_with(tab, iv.h, zc, wc, &mut vc),
                 None => lay.state_at(t, iv.h, zc, wc, &mut vc),
@@ -79,39 +169,79 @@ pub(crate) fn estimate(
                 Some(tab) => lay.state_with(tab, fiv.h, zf, wf, &mut vf),
                 None => lay.state_at(tf, fiv.h, zf, wf, &mut vf),
             }
-            for (i, &m) in lay.orders.iter().enumerate() {
-                for j in 0..m {
-                    let c = lay.offsets[i] + j;
-                    // Between mesh points O(h^(k+m-j)), but never better than the O(h^(2k)) that the
-                    // mesh values carry everywhere (it dominates when k < m).
-                    let p = (k + m - j).min(2 * k);
-                    let two_p = 2f64.powi(p as i32);
-                    // Error of the fine solution, or (for_coarse) of the coarse one.
-                    let e = ESTIMATE_SAFETY * (vf[c] - vc[c]).abs()
-                        / if for_coarse {
-                            1.0 - 1.0 / two_p
-                        } else {
-                            two_p - 1.0
-                        };
-                    abs[i][j] = abs[i][j].max(e);
-                    if controlled.is_some_and(|pairs| !pairs.contains(&(i, j))) {
-                        continue;
-                    }
-                    let r = e / (atol + rtol * vf[c].abs());
-                    if r > ratio[q] {
-                        ratio[q] = r;
-                        order[q] = p;
-                    }
+            for c in 0..mstar {
+                let dv = (vf[c] - vc[c]).abs();
+                // The largest difference and the smallest magnitude over the subinterval's
+                // samples: the tolerance must hold at every point, also between samples near
+                // a zero of u (the soft ring's z and psi), where it is atol.
+                let l = q * mstar + c;
+                local[l] = local[l].max(dv);
+                scale[l] = if first_sample {
+                    vf[c].abs()
+                } else {
+                    scale[l].min(vf[c].abs())
+                };
+                diff[c] = diff[c].max(dv);
+            }
+        }
+    }
+    // Pass 2: orders per state entry, then the scaled estimate per subinterval.
+    let mut orders = vec![0.0f64; mstar];
+    for (i, &m) in lay.orders.iter().enumerate() {
+        for j in 0..m {
+            let c = lay.offsets[i] + j;
+            // Between mesh points O(h^(k+m-j)), but never better than the O(h^(2k)) that the
+            // mesh values carry everywhere (it dominates when k < m).
+            let theory = (k + m - j).min(2 * k);
+            orders[c] = assumed_order(theory, k, previous.map(|p| p[c]), diff[c]);
+        }
+    }
+    let mut err = vec![0.0f64; nint * mstar];
+    for q in 0..nint {
+        for (i, &m) in lay.orders.iter().enumerate() {
+            for j in 0..m {
+                let c = lay.offsets[i] + j;
+                let p = orders[c];
+                let two_p = 2f64.powf(p);
+                // Error of the fine solution, or (for_coarse) of the coarse one.
+                let e = ESTIMATE_SAFETY * local[q * mstar + c]
+                    / if for_coarse {
+                        1.0 - 1.0 / two_p
+                    } else {
+                        two_p - 1.0
+                    };
+                abs[i][j] = abs[i][j].max(e);
+                err[q * mstar + c] = e;
+                if controlled.is_some_and(|pairs| !pairs.contains(&(i, j))) {
+                    continue;
+                }
+                let r = e / (atol + rtol * scale[q * mstar + c]);
+                if r > ratio[q] {
+                    ratio[q] = r;
+                    order[q] = p.round().max(1.0) as usize;
                 }
             }
         }
     }
     let max_ratio = ratio.iter().fold(0.0f64, |a, &b| a.max(b));
+    let mut controlled_entries = vec![false; mstar];
+    for (i, &m) in lay.orders.iter().enumerate() {
+        for j in 0..m {
+            controlled_entries[lay.offsets[i] + j] =
+                controlled.is_none_or(|pairs| pairs.contains(&(i, j)));
+        }
+    }
     Estimate {
         ratio,
         order,
         abs,
         max_ratio,
+        diff,
+        err,
+        scale,
+        controlled: controlled_entries,
+        atol,
+        rtol,
     }
 }
 
