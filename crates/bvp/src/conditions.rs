@@ -6,6 +6,7 @@
 //! and general non-separated conditions are all residuals of `Y`.
 
 use crate::error::BvpError;
+use crate::problem::Domain;
 
 /// Which end of a region.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -199,6 +200,139 @@ impl LinearConditions {
     pub fn extend(mut self, other: LinearConditions) -> Self {
         self.rows.extend(other.rows);
         self
+    }
+
+    /// Adds the Dirichlet condition `u_component(at) = value`.
+    ///
+    /// ```
+    /// use bvp::*;
+    /// // u'' = 0 on [0, 1], u(0) = 1, u(1) = 3: u = 1 + 2x.
+    /// let sys = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = 0.0).linear();
+    /// let bc = LinearConditions::new()
+    ///     .dirichlet(Endpoint::start(0), 0, 1.0)
+    ///     .dirichlet(Endpoint::end(0), 0, 3.0);
+    /// let sol = solve(&Problem::new(sys, bc, Domain::interval(0.0, 1.0)?)?, &SolverOptions::default())?;
+    /// assert!((sol.value(0.25, 0, 0)? - 1.5).abs() < 1e-12);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn dirichlet(self, at: Endpoint, component: usize, value: f64) -> Self {
+        self.derivative(at, component, 0, value)
+    }
+
+    /// Adds `u_component^(derivative)(at) = value`: a given slope, moment, shear, ... at an end
+    /// (`derivative` below the component's order; [`Problem::new`](crate::Problem::new) checks).
+    ///
+    /// ```
+    /// use bvp::*;
+    /// // u'' = 0 on [0, 1], u(0) = 0 and u'(1) = 2: u = 2x.
+    /// let sys = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = 0.0).linear();
+    /// let bc = LinearConditions::new()
+    ///     .dirichlet(Endpoint::start(0), 0, 0.0)
+    ///     .derivative(Endpoint::end(0), 0, 1, 2.0);
+    /// let sol = solve(&Problem::new(sys, bc, Domain::interval(0.0, 1.0)?)?, &SolverOptions::default())?;
+    /// assert!((sol.value(0.5, 0, 0)? - 1.0).abs() < 1e-12);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn derivative(self, at: Endpoint, component: usize, derivative: usize, value: f64) -> Self {
+        self.row(vec![Term::new(at, component, derivative, 1.0)], value)
+    }
+
+    /// Adds the Robin (mixed) condition `a u_component(at) + b u_component'(at) = value`.
+    ///
+    /// ```
+    /// use bvp::*;
+    /// // u'' = 0 on [0, 1], u(0) = 1 and u(1) + u'(1) = 0: u = 1 - x/2.
+    /// let sys = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = 0.0).linear();
+    /// let bc = LinearConditions::new()
+    ///     .dirichlet(Endpoint::start(0), 0, 1.0)
+    ///     .robin(Endpoint::end(0), 0, 1.0, 1.0, 0.0);
+    /// let sol = solve(&Problem::new(sys, bc, Domain::interval(0.0, 1.0)?)?, &SolverOptions::default())?;
+    /// assert!((sol.value(1.0, 0, 0)? - 0.5).abs() < 1e-12);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn robin(self, at: Endpoint, component: usize, a: f64, b: f64, value: f64) -> Self {
+        self.row(
+            vec![
+                Term::new(at, component, 0, a),
+                Term::new(at, component, 1, b),
+            ],
+            value,
+        )
+    }
+
+    /// Adds the periodic condition `u_component^(derivative)(a) = u_component^(derivative)(b)`
+    /// between the two ends of `domain` (its first region's start, its last region's end). For
+    /// a periodic solution add it for every derivative below the component's order.
+    ///
+    /// ```
+    /// use bvp::*;
+    /// // u'' - u = -2 cos x on [0, 2 pi], periodic: u = cos x.
+    /// let sys = FnSystem::new(vec![2], |x, z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = z[0] - 2.0 * x.cos()).linear();
+    /// let domain = Domain::interval(0.0, 2.0 * std::f64::consts::PI)?;
+    /// let bc = LinearConditions::new().periodic(&domain, 0, 0).periodic(&domain, 0, 1);
+    /// let sol = solve(&Problem::new(sys, bc, domain)?, &SolverOptions::default())?;
+    /// assert!((sol.value(1.0, 0, 0)? - 1f64.cos()).abs() < 1e-7);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn periodic(self, domain: &Domain, component: usize, derivative: usize) -> Self {
+        let last = domain.regions() - 1;
+        self.row(
+            vec![
+                Term::new(Endpoint::start(0), component, derivative, 1.0),
+                Term::new(Endpoint::end(last), component, derivative, -1.0),
+            ],
+            0.0,
+        )
+    }
+
+    /// Adds the jump condition `u^(j)(c+) - u^(j)(c-) = jump` of `u = u_component`,
+    /// `j = derivative`, at interface `interface` (0-based: the point `c` between regions
+    /// `interface` and `interface + 1`, breakpoint `interface + 1` of the [`Domain`]).
+    ///
+    /// ```
+    /// use bvp::*;
+    /// // u'' = 0 on [0, 1] and [1, 2], u(0) = 0, u(2) = 2, u continuous at 1 and u' jumping by 1:
+    /// // u = x/2 left, u = 1/2 + 3(x - 1)/2 right.
+    /// let sys = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = 0.0).linear();
+    /// let bc = LinearConditions::new()
+    ///     .dirichlet(Endpoint::start(0), 0, 0.0)
+    ///     .continuous(0, 0, 0)
+    ///     .jump(0, 0, 1, 1.0)
+    ///     .dirichlet(Endpoint::end(1), 0, 2.0);
+    /// let sol = solve(&Problem::new(sys, bc, Domain::new(vec![0.0, 1.0, 2.0])?)?, &SolverOptions::default())?;
+    /// assert!((sol.value_in_region(0, 1.0, 0, 1)? - 0.5).abs() < 1e-12);
+    /// assert!((sol.value_in_region(1, 1.0, 0, 1)? - 1.5).abs() < 1e-12);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn jump(self, interface: usize, component: usize, derivative: usize, jump: f64) -> Self {
+        self.row(
+            vec![
+                Term::new(Endpoint::start(interface + 1), component, derivative, 1.0),
+                Term::new(Endpoint::end(interface), component, derivative, -1.0),
+            ],
+            jump,
+        )
+    }
+
+    /// Adds continuity of `u_component^(derivative)` at interface `interface` (a
+    /// [`jump`](Self::jump) of zero).
+    ///
+    /// ```
+    /// use bvp::*;
+    /// // u'' = -1 on [0, 1] and [1, 2] stated as two regions, u(0) = u(2) = 0, u and u'
+    /// // continuous at 1: u = x (2 - x) / 2.
+    /// let sys = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = -1.0).linear();
+    /// let bc = LinearConditions::new()
+    ///     .dirichlet(Endpoint::start(0), 0, 0.0)
+    ///     .continuous(0, 0, 0)
+    ///     .continuous(0, 0, 1)
+    ///     .dirichlet(Endpoint::end(1), 0, 0.0);
+    /// let sol = solve(&Problem::new(sys, bc, Domain::new(vec![0.0, 1.0, 2.0])?)?, &SolverOptions::default())?;
+    /// assert!((sol.value(1.0, 0, 0)? - 0.5).abs() < 1e-12);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn continuous(self, interface: usize, component: usize, derivative: usize) -> Self {
+        self.jump(interface, component, derivative, 0.0)
     }
 }
 

@@ -100,6 +100,6 @@ pub use diagnostics::Diagnostics;
 pub use error::{BvpError, Singularity};
 pub use mesh::Mesh;
 pub use options::{LinearSolver, SolverOptions};
-pub use problem::{Domain, FnSystem, OdeSystem, Problem};
+pub use problem::{Domain, FnSystem, NoJacobian, OdeSystem, Problem};
 pub use solution::Solution;
 pub use solver::{solve, solve_from, solve_on_mesh, Start, StateGuess};

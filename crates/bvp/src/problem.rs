@@ -43,7 +43,16 @@ pub trait OdeSystem {
     }
 }
 
+/// The Jacobian slot of an [`FnSystem`] built without an analytic Jacobian (finite differences).
+pub type NoJacobian = fn(f64, usize, &[f64], &[f64], &mut [f64], &mut [f64]);
+
 /// A system given by closures, for quick use.
+///
+/// Built with [`new`](FnSystem::<()>::new) (`f(x, z, p, out)`) or, when coefficients differ
+/// between regions, [`with_regions`](FnSystem::<()>::with_regions) (`f(x, region, z, p, out)`),
+/// then refined with [`linear`](Self::linear), [`with_parameters`](Self::with_parameters) and
+/// [`with_jacobian`](Self::with_jacobian) (an analytic `df/dz`, `df/dp`; without one the solver
+/// uses finite differences).
 ///
 /// ```
 /// use bvp::{FnSystem, OdeSystem};
@@ -53,28 +62,70 @@ pub trait OdeSystem {
 /// sys.rhs(0.0, 0, &[2.0, 0.0], &[], &mut f);
 /// assert_eq!(f[0], -2.0);
 /// ```
-pub struct FnSystem<F> {
+///
+/// A coefficient that jumps at an interface, with its analytic Jacobian:
+///
+/// ```
+/// use bvp::{FnSystem, OdeSystem};
+/// // u'' = c_r u with c_0 = 1 left of the interface and c_1 = 4 right of it.
+/// let c = [1.0, 4.0];
+/// let sys = FnSystem::with_regions(vec![2], move |_x, r, z: &[f64], _p: &[f64], f: &mut [f64]| {
+///     f[0] = c[r] * z[0]
+/// })
+/// .with_jacobian(move |_x, r, _z: &[f64], _p: &[f64], dfdz: &mut [f64], _dfdp: &mut [f64]| {
+///     dfdz[0] = c[r]
+/// })
+/// .linear();
+/// let (mut f, mut dfdz) = ([0.0], [0.0; 2]);
+/// sys.rhs(0.5, 1, &[2.0, 0.0], &[], &mut f);
+/// assert_eq!(f[0], 8.0);
+/// assert!(sys.jacobian(0.5, 1, &[2.0, 0.0], &[], &mut dfdz, &mut []));
+/// assert_eq!(dfdz, [4.0, 0.0]);
+/// ```
+pub struct FnSystem<F, J = NoJacobian> {
     orders: Vec<usize>,
     rhs: F,
+    jacobian: Option<J>,
     parameters: usize,
     linear: bool,
 }
 
-impl<F> FnSystem<F>
-where
-    F: Fn(f64, &[f64], &[f64], &mut [f64]),
-{
-    /// A nonlinear system without parameters; see [`linear`](Self::linear) and
-    /// [`with_parameters`](Self::with_parameters).
-    pub fn new(orders: Vec<usize>, rhs: F) -> Self {
-        Self {
+impl FnSystem<()> {
+    /// A nonlinear system without parameters, `f(x, z, p, out)` the same in every region; see
+    /// [`linear`](FnSystem::linear), [`with_parameters`](FnSystem::with_parameters) and
+    /// [`with_jacobian`](FnSystem::with_jacobian).
+    #[allow(clippy::new_ret_no_self)]
+    pub fn new<G>(
+        orders: Vec<usize>,
+        rhs: G,
+    ) -> FnSystem<impl Fn(f64, usize, &[f64], &[f64], &mut [f64])>
+    where
+        G: Fn(f64, &[f64], &[f64], &mut [f64]),
+    {
+        FnSystem::with_regions(
+            orders,
+            move |x: f64, _region: usize, z: &[f64], p: &[f64], f: &mut [f64]| rhs(x, z, p, f),
+        )
+    }
+
+    /// A nonlinear system without parameters whose `f(x, region, z, p, out)` is told the region
+    /// of `x` (region `r` spans breakpoints `r` and `r + 1` of the [`Domain`]; at an interface the
+    /// solver evaluates each side in its own region), so that coefficients may jump there.
+    pub fn with_regions<G>(orders: Vec<usize>, rhs: G) -> FnSystem<G>
+    where
+        G: Fn(f64, usize, &[f64], &[f64], &mut [f64]),
+    {
+        FnSystem {
             orders,
             rhs,
+            jacobian: None,
             parameters: 0,
             linear: false,
         }
     }
+}
 
+impl<F, J> FnSystem<F, J> {
     /// Declare the system affine (one Newton step).
     pub fn linear(mut self) -> Self {
         self.linear = true;
@@ -86,11 +137,28 @@ where
         self.parameters = count;
         self
     }
+
+    /// Give the analytic Jacobian `jacobian(x, region, z, p, dfdz, dfdp)`: it writes `df/dz`
+    /// (row-major `n x m*`) and `df/dp` (row-major `n x np`), both zeroed on entry, as
+    /// [`OdeSystem::jacobian`] describes. Only the nonzero entries need writing.
+    pub fn with_jacobian<K>(self, jacobian: K) -> FnSystem<F, K>
+    where
+        K: Fn(f64, usize, &[f64], &[f64], &mut [f64], &mut [f64]),
+    {
+        FnSystem {
+            orders: self.orders,
+            rhs: self.rhs,
+            jacobian: Some(jacobian),
+            parameters: self.parameters,
+            linear: self.linear,
+        }
+    }
 }
 
-impl<F> OdeSystem for FnSystem<F>
+impl<F, J> OdeSystem for FnSystem<F, J>
 where
-    F: Fn(f64, &[f64], &[f64], &mut [f64]),
+    F: Fn(f64, usize, &[f64], &[f64], &mut [f64]),
+    J: Fn(f64, usize, &[f64], &[f64], &mut [f64], &mut [f64]),
 {
     fn orders(&self) -> &[usize] {
         &self.orders
@@ -101,8 +169,25 @@ where
     fn is_linear(&self) -> bool {
         self.linear
     }
-    fn rhs(&self, x: f64, _region: usize, z: &[f64], p: &[f64], f: &mut [f64]) {
-        (self.rhs)(x, z, p, f)
+    fn rhs(&self, x: f64, region: usize, z: &[f64], p: &[f64], f: &mut [f64]) {
+        (self.rhs)(x, region, z, p, f)
+    }
+    fn jacobian(
+        &self,
+        x: f64,
+        region: usize,
+        z: &[f64],
+        p: &[f64],
+        dfdz: &mut [f64],
+        dfdp: &mut [f64],
+    ) -> bool {
+        match &self.jacobian {
+            Some(jac) => {
+                jac(x, region, z, p, dfdz, dfdp);
+                true
+            }
+            None => false,
+        }
     }
 }
 

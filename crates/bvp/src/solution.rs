@@ -6,6 +6,8 @@ use crate::error::BvpError;
 use crate::layout::Layout;
 use crate::mesh::Mesh;
 
+mod bulk;
+
 /// A converged collocation solution on its final mesh.
 ///
 /// Between mesh points each component is the collocation polynomial of degree `k + m_i - 1`;
