@@ -14,8 +14,13 @@ impl Mesh {
         let regions = (0..domain.regions())
             .map(|r| {
                 let (a, b) = domain.region_bounds(r);
+                // The last point is `b` itself: `a + (b - a) * n / n` can miss it by rounding,
+                // and the mesh would then not fit the domain.
                 (0..=per_region)
-                    .map(|i| a + (b - a) * i as f64 / per_region as f64)
+                    .map(|i| match i {
+                        i if i == per_region => b,
+                        i => a + (b - a) * i as f64 / per_region as f64,
+                    })
                     .collect()
             })
             .collect();

@@ -239,3 +239,25 @@ fn nalgebra_matrices_equal_the_faer_ones() {
         assert!((b[(0, j)] - exact_jump(xs[j])).abs() < 1e-12);
     }
 }
+
+#[test]
+fn a_uniform_start_fits_any_domain_end() {
+    // `a + (b - a) * 3 / 3` misses `b = 1.7381387220055546` by rounding; the uniform starting
+    // mesh used to end there and the solve was refused as a mesh mismatch (found by
+    // tests/solver_properties.rs).
+    let b = 1.738_138_722_005_554_6;
+    let domain = Domain::interval(0.0, b).unwrap();
+    let mesh = Mesh::uniform(&domain, 3);
+    assert!(mesh.fits(&domain));
+    let sys = FnSystem::new(vec![1], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = 1.0
+    })
+    .linear();
+    let bc = LinearConditions::new().dirichlet(Endpoint::start(0), 0, 0.0);
+    let opts = SolverOptions {
+        initial_intervals: 3,
+        ..Default::default()
+    };
+    let sol = solve(&Problem::new(sys, bc, domain).unwrap(), &opts).unwrap();
+    assert!((sol.value(b, 0, 0).unwrap() - b).abs() < 1e-12);
+}
