@@ -3,8 +3,12 @@
 solve_bvp on the same problem (half_ring_scipy.py), and the ratio of their times.
 
 For each form (eq6, coupled) and target error (1e-8, 1e-10) it takes the fastest configuration
-of each solver whose max error meets the target (the Rust bench's printed errors; scipy's on the
-998 dense angles) and prints the ratio scipy / bvp of the median times per solve.
+of each solver whose max error meets the target and prints the ratio scipy / bvp of the median
+times per solve. Both errors are measured on the 998 dense off-mesh angles of
+data/reference/dodge-public-dense.json: scipy's by half_ring_scipy.py, bvp's by the example
+crates/bvp/examples/half_ring_accuracy.rs (the bench's own printed errors are used only for
+configurations that example does not cover, and a mismatch of subinterval counts between the two
+is reported, since it would mean the bench's options changed).
 
 Rust times are criterion's median estimates (target/criterion/**/new/estimates.json written by
 this run, matched to configurations by benchmark.json), so the parsing does not depend on
@@ -66,12 +70,36 @@ def run_rust(filter_regex):
             continue
         with open(est) as f:
             times[key] = json.load(f)["median"]["point_estimate"] * 1e-9
+    dense = dense_errors()
+    for key, (err, n) in dense.items():
+        if key in errors and errors[key][1] != n:
+            print(f"warning: {key}: the bench solves on {errors[key][1]} subintervals, the "
+                  f"accuracy example on {n}; using the bench's own error", file=sys.stderr)
+        elif key in errors:
+            errors[key] = (err, n)
     rows = [dict(form=f, k=k, tol=t, max_error=errors[(f, k, t)][0],
                  intervals=errors[(f, k, t)][1], median_seconds=s)
             for (f, k, t), s in times.items() if (f, k, t) in errors]
     if not rows:
         sys.exit("no Rust measurements matched: check the bench's output format and the filter")
     return rows
+
+
+def dense_errors():
+    """(form, k, tol) -> (max error on the dense grid, intervals) from the accuracy example."""
+    cmd = ["cargo", "run", "--release", "-q", "-p", "ringstiff-bvp", "--example", "half_ring_accuracy"]
+    out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"half_ring_accuracy failed:\n{out.stderr[-3000:]}")
+    found = {}
+    for line in out.stdout.splitlines():
+        m = re.match(r"dense-error\s+(\S+)\s+(.*)", line)
+        if m:
+            fields = dict(re.findall(r"(\w+)=(\S+)", m.group(2)))
+            if "max_error" in fields:
+                found[(m.group(1), int(fields["k"]), float(fields["tol"]))] = (
+                    float(fields["max_error"]), fields["intervals"])
+    return found
 
 
 def run_scipy():
