@@ -94,7 +94,7 @@ impl FnSystem<()> {
     /// A nonlinear system without parameters, `f(x, z, p, out)` the same in every region; see
     /// [`linear`](FnSystem::linear), [`with_parameters`](FnSystem::with_parameters) and
     /// [`with_jacobian`](FnSystem::with_jacobian).
-    #[allow(clippy::new_ret_no_self)]
+    #[allow(clippy::new_ret_no_self, clippy::type_complexity)]
     pub fn new<G>(
         orders: Vec<usize>,
         rhs: G,

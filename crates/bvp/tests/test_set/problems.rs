@@ -8,6 +8,12 @@ use bvp::*;
 
 use super::reference::{bratu_state, bratu_theta, erf, Troesch};
 
+/// A solve of one problem with given options, from the default start.
+pub type SolveFn = Box<dyn Fn(&SolverOptions) -> Result<Solution, BvpError>>;
+
+/// Check points with the exact state there.
+pub type ReferenceFn = Box<dyn Fn() -> Vec<(f64, Vec<f64>)>>;
+
 /// One problem at one parameter value.
 pub struct Case {
     /// Family name.
@@ -15,9 +21,9 @@ pub struct Case {
     /// The small (or large) parameter.
     pub parameter: f64,
     /// Solve with the given options from the default start.
-    pub solve: Box<dyn Fn(&SolverOptions) -> Result<Solution, BvpError>>,
+    pub solve: SolveFn,
     /// Check points off the mesh with the exact state `(u_0, u_0', ..., u_1, ...)`.
-    pub reference: Box<dyn Fn() -> Vec<(f64, Vec<f64>)>>,
+    pub reference: ReferenceFn,
 }
 
 /// Check points on `[a, b]`: 997 uniformly spread with an irrational offset, plus geometric
@@ -47,7 +53,7 @@ fn on_grid(
     b: f64,
     layers: Vec<f64>,
     exact: impl Fn(f64) -> Vec<f64> + 'static,
-) -> Box<dyn Fn() -> Vec<(f64, Vec<f64>)>> {
+) -> ReferenceFn {
     Box::new(move || {
         dense_grid(a, b, &layers)
             .into_iter()
@@ -56,13 +62,7 @@ fn on_grid(
     })
 }
 
-fn solve_with<S: OdeSystem, C: Conditions>(
-    problem: Problem<S, C>,
-) -> Box<dyn Fn(&SolverOptions) -> Result<Solution, BvpError>>
-where
-    S: 'static,
-    C: 'static,
-{
+fn solve_with<S: OdeSystem + 'static, C: Conditions + 'static>(problem: Problem<S, C>) -> SolveFn {
     Box::new(move |o| solve(&problem, o))
 }
 
