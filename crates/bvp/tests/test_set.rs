@@ -104,7 +104,20 @@ fn test_set_no_silent_wrong_answers_and_solved_floor() {
                     let (ratio, max_abs) = dense_error(&sol, case, tol);
                     Ok((sol.diagnostics().intervals, max_abs, ratio))
                 }
-                Err(e) => Err(kind(&e)),
+                Err(e) => {
+                    // Informational, not counted: does a finer start (64 subintervals) solve it?
+                    // (What Newton retries on refined meshes should achieve automatically.)
+                    let fine = SolverOptions {
+                        initial_intervals: 64,
+                        ..opts.clone()
+                    };
+                    let retry = match (case.solve)(&fine) {
+                        Ok(sol) if dense_error(&sol, case, tol).0 <= 1.0 => "solved",
+                        Ok(_) => "Ok above tolerance",
+                        Err(_) => "refused",
+                    };
+                    Err(format!("{}; from 64 subintervals: {retry}", kind(&e)))
+                }
             };
             runs.push(Run {
                 family: case.family,
