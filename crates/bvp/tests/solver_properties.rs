@@ -216,25 +216,37 @@ fn options(k: usize, log_tol: f64) -> SolverOptions {
         .unwrap()
 }
 
+/// `(dense error / tolerance, subintervals)` of the solve, or its refusal.
+fn contract(
+    sys: &Manufactured,
+    bc: LinearConditions,
+    domain: Domain,
+    opts: &SolverOptions,
+) -> Result<(f64, usize), BvpError> {
+    let problem = Problem::new(sys.system(), bc, domain.clone()).unwrap();
+    let sol = solve(&problem, opts)?;
+    Ok((
+        contract_ratio(&sol, sys, &domain, opts),
+        sol.diagnostics().intervals,
+    ))
+}
+
 fn check_contract(
     sys: &Manufactured,
     bc: LinearConditions,
     domain: Domain,
     opts: &SolverOptions,
 ) -> Result<(), TestCaseError> {
-    let problem = Problem::new(sys.system(), bc, domain.clone()).unwrap();
-    let sol = solve(&problem, opts);
+    let result = contract(sys, bc, domain, opts);
     prop_assert!(
-        sol.is_ok(),
+        result.is_ok(),
         "a regular linear problem refused: {:?}",
-        sol.err()
+        result.err()
     );
-    let sol = sol.unwrap();
-    let ratio = contract_ratio(&sol, sys, &domain, opts);
+    let (ratio, intervals) = result.unwrap();
     prop_assert!(
         ratio <= 1.0,
-        "Ok with a dense error {ratio:.3}x the tolerance on {} subintervals",
-        sol.diagnostics().intervals
+        "Ok with a dense error {ratio:.3}x the tolerance on {intervals} subintervals"
     );
     Ok(())
 }
@@ -376,5 +388,87 @@ proptest! {
                 prop_assert!(d <= bound);
             }
         }
+    }
+}
+
+/// Not a test but a survey (ignored by default): of 300 random problems under each kind of
+/// conditions, how many are refused, how many get an `Ok` above the tolerance on the dense grid,
+/// and by how much. Run:
+/// `cargo test -p ringstiff-bvp --release --test solver_properties -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn survey_of_the_tolerance_contract() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let mut runner = TestRunner::deterministic();
+    let settings = (3usize..=7, -9.0f64..-4.0);
+    for kind in ["separated", "periodic", "interface"] {
+        let (mut refused, mut above, mut worst) = (0, 0, 0.0f64);
+        for _ in 0..300 {
+            let (k, log_tol) = settings.new_tree(&mut runner).unwrap().current();
+            let opts = options(k, log_tol);
+            let ((sys, split, len), at) = (separated_case(), 0.2f64..0.8)
+                .new_tree(&mut runner)
+                .unwrap()
+                .current();
+            let (sys, bc, domain) = match kind {
+                "separated" => {
+                    let bc = separated_ends(&sys, &split, 0.0, len);
+                    (sys, bc, Domain::interval(0.0, len).unwrap())
+                }
+                "periodic" => {
+                    let sys = (orders(), 0.5f64..2.0)
+                        .prop_flat_map(|(o, l)| {
+                            manufactured(o, 1, Some(l)).prop_map(move |m| (m, l))
+                        })
+                        .new_tree(&mut runner)
+                        .unwrap()
+                        .current();
+                    let (sys, len) = sys;
+                    let domain = Domain::interval(0.0, len).unwrap();
+                    let mut bc = LinearConditions::new();
+                    for (i, &m) in sys.orders.iter().enumerate() {
+                        for j in 0..m {
+                            bc = bc.periodic(&domain, i, j);
+                        }
+                    }
+                    (sys, bc, domain)
+                }
+                _ => {
+                    let two = manufactured(sys.orders.clone(), 2, None)
+                        .new_tree(&mut runner)
+                        .unwrap()
+                        .current();
+                    let c = at * len;
+                    let mut bc = separated_ends(&two, &split, 0.0, len);
+                    for (i, &m) in two.orders.iter().enumerate() {
+                        for j in 0..m {
+                            let jump =
+                                two.exact[1][i].derivative(c, j) - two.exact[0][i].derivative(c, j);
+                            bc = bc.jump(0, i, j, jump);
+                        }
+                    }
+                    (two, bc, Domain::new(vec![0.0, c, len]).unwrap())
+                }
+            };
+            match contract(&sys, bc, domain, &opts) {
+                Ok((ratio, n)) => {
+                    worst = worst.max(ratio);
+                    if ratio > 1.0 {
+                        above += 1;
+                        println!(
+                            "{kind}: {ratio:.2}x on {n} subintervals, k = {k}, tol = {:.1e}, \
+                             orders {:?}",
+                            opts.rtol, sys.orders
+                        );
+                    }
+                }
+                Err(_) => refused += 1,
+            }
+        }
+        println!(
+            "survey {kind}: 300 problems, {refused} refused, {above} Ok above tolerance, worst \
+             dense error {worst:.2}x the tolerance"
+        );
     }
 }
