@@ -26,10 +26,19 @@
 //! the mesh is chosen by equidistributing it.
 //!
 //! ## Main types
-//! - [`OdeSystem`] (or [`FnSystem`] for closures): orders, `f`, optional Jacobian.
-//! - [`Conditions`]: [`LinearConditions`] as sparse rows, or any residual ([`FnConditions`]).
+//! - [`OdeSystem`] (or [`FnSystem`] for closures, told the region with
+//!   [`FnSystem::with_regions`], with an analytic Jacobian by [`FnSystem::with_jacobian`]):
+//!   orders, `f`, optional Jacobian.
+//! - [`Conditions`]: [`LinearConditions`] as sparse rows (with helpers for the common cases:
+//!   [`dirichlet`](LinearConditions::dirichlet), [`derivative`](LinearConditions::derivative),
+//!   [`robin`](LinearConditions::robin), [`periodic`](LinearConditions::periodic),
+//!   [`jump`](LinearConditions::jump), [`continuous`](LinearConditions::continuous)), or any
+//!   residual ([`FnConditions`]).
 //! - [`Domain`] with interfaces, [`Problem`], [`SolverOptions`], [`Start`] for warm starts.
-//! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; [`Diagnostics`].
+//! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; the nodes and states in bulk
+//!   ([`nodes`](Solution::nodes), [`states`](Solution::states), [`states_at`](Solution::states_at)
+//!   as faer matrices, like scipy's `sol.x`, `sol.y`, `sol.sol(x)`; as nalgebra's `DVector` and
+//!   `DMatrix` with the optional feature `nalgebra`); [`Diagnostics`].
 //! - [`BvpError`]: every failure, typed, carrying its values.
 //!
 //! ## Example: a fourth-order beam
