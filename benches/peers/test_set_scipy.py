@@ -135,6 +135,27 @@ def cases():
             lambda x, y, eps=eps: np.array([[z(x), o(x)], [z(x), -x / eps]]),
             lambda ya, yb: np.array([ya[0] + 2, yb[0]]),
             grid_reference(-1, 1, [0.0], ex))
+    for eps in [1e-1, 1e-2, 1e-3, 1e-4]:
+        r = -(1 + eps) / eps
+        def ex(x, r=r):
+            a, b = np.exp(x - 1), np.exp(r * (1 + x))
+            return np.vstack([a + b, a + r * b])
+        ua, ub = ex(np.array([-1.0]))[0, 0], ex(np.array([1.0]))[0, 0]
+        add("Cash 4 eps u'' + u' - (1+eps) u = 0", eps, -1, 1, 2,
+            lambda x, y, eps=eps: np.vstack([y[1], ((1 + eps) * y[0] - y[1]) / eps]),
+            lambda x, y, eps=eps: np.array([[z(x), o(x)], [(1 + eps) / eps * o(x), -o(x) / eps]]),
+            lambda ya, yb, ua=ua, ub=ub: np.array([ya[0] - ua, yb[0] - ub]),
+            grid_reference(-1, 1, [-1.0], ex))
+    for eps in [1e-1, 1e-2, 1e-3, 1e-4]:
+        s = math.sqrt(2 * eps)
+        nrm = erf(1 / s)
+        def ex(x, s=s, nrm=nrm):
+            return np.vstack([1 + erf(x / s) / nrm, 2 / (math.sqrt(pi) * s) * np.exp(-(x / s) ** 2) / nrm])
+        add("Cash 10 eps u'' + x u' = 0", eps, -1, 1, 2,
+            lambda x, y, eps=eps: np.vstack([y[1], -x * y[1] / eps]),
+            lambda x, y, eps=eps: np.array([[z(x), o(x)], [z(x), -x / eps]]),
+            lambda ya, yb: np.array([ya[0], yb[0] - 2]),
+            grid_reference(-1, 1, [0.0], ex))
     for eps in [1e-2, 1e-3, 1e-4]:
         w = 1 / math.sqrt(eps)
         add("oscillatory eps u'' + u = 0", eps, 0, 1, 2,

@@ -150,6 +150,65 @@ fn hemker_turning_point(eps: f64) -> Case {
     }
 }
 
+/// Cash's problem 4: `eps u'' + u' - (1 + eps) u = 0` on `[-1, 1]`, a boundary layer of width
+/// `eps` at `x = -1`. `u = e^{x-1} + e^{-(1+eps)(1+x)/eps}`.
+fn cash4(eps: f64) -> Case {
+    let r = -(1.0 + eps) / eps;
+    let sys = FnSystem::new(vec![2], move |_x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = ((1.0 + eps) * z[0] - z[1]) / eps
+    })
+    .with_jacobian(
+        move |_x, _r, _z: &[f64], _p: &[f64], j: &mut [f64], _: &mut [f64]| {
+            j[0] = (1.0 + eps) / eps;
+            j[1] = -1.0 / eps;
+        },
+    )
+    .linear();
+    let exact = move |x: f64| {
+        let (a, b) = ((x - 1.0).exp(), (r * (1.0 + x)).exp());
+        vec![a + b, a + r * b]
+    };
+    let bc = LinearConditions::new()
+        .dirichlet(Endpoint::start(0), 0, exact(-1.0)[0])
+        .dirichlet(Endpoint::end(0), 0, exact(1.0)[0]);
+    Case {
+        family: "Cash 4 eps u'' + u' - (1+eps) u = 0",
+        parameter: eps,
+        solve: solve_with(Problem::new(sys, bc, Domain::interval(-1.0, 1.0).unwrap()).unwrap()),
+        reference: on_grid(-1.0, 1.0, vec![-1.0], exact),
+    }
+}
+
+/// Cash's problem 10: `eps u'' + x u' = 0` on `[-1, 1]`, `u(-1) = 0`, `u(1) = 2`: a shock-like
+/// interior layer at the turning point. `u = 1 + erf(x/sqrt(2 eps)) / erf(1/sqrt(2 eps))`.
+fn cash10(eps: f64) -> Case {
+    use std::f64::consts::PI;
+    let sys = FnSystem::new(vec![2], move |x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = -x * z[1] / eps
+    })
+    .with_jacobian(
+        move |x, _r, _z: &[f64], _p: &[f64], j: &mut [f64], _: &mut [f64]| j[1] = -x / eps,
+    )
+    .linear();
+    let bc = LinearConditions::new()
+        .dirichlet(Endpoint::start(0), 0, 0.0)
+        .dirichlet(Endpoint::end(0), 0, 2.0);
+    let s = (2.0 * eps).sqrt();
+    let norm = erf(1.0 / s);
+    let exact = move |x: f64| {
+        vec![
+            1.0 + erf(x / s) / norm,
+            2.0 / (PI.sqrt() * s) * (-(x / s).powi(2)).exp() / norm,
+        ]
+    };
+    Case {
+        family: "Cash 10 eps u'' + x u' = 0",
+        parameter: eps,
+        solve: solve_with(Problem::new(sys, bc, Domain::interval(-1.0, 1.0).unwrap()).unwrap()),
+        reference: on_grid(-1.0, 1.0, vec![0.0], exact),
+    }
+}
+
 /// `eps u'' + u = 0`, `u(0) = 1`, `u(1) = cos(1/sqrt(eps))`: oscillatory, `1/(2 pi sqrt(eps))`
 /// periods. `u = cos(x / sqrt(eps))`.
 fn oscillatory(eps: f64) -> Case {
@@ -365,6 +424,12 @@ pub fn all() -> Vec<Case> {
     }
     for eps in [1e-1, 1e-2, 1e-3, 1e-4] {
         cases.push(hemker_turning_point(eps));
+    }
+    for eps in [1e-1, 1e-2, 1e-3, 1e-4] {
+        cases.push(cash4(eps));
+    }
+    for eps in [1e-1, 1e-2, 1e-3, 1e-4] {
+        cases.push(cash10(eps));
     }
     for eps in [1e-2, 1e-3, 1e-4] {
         cases.push(oscillatory(eps));
