@@ -432,10 +432,36 @@ impl Conditions for LinearConditions {
     }
 }
 
-/// Conditions given by a closure `g(Y, p)` (finite-difference Jacobian).
-pub struct FnConditions<G> {
+/// The Jacobian slot of an [`FnConditions`] built without an analytic Jacobian.
+pub type NoConditionsJacobian = fn(&EndValues<'_>, &[f64], &mut [f64], &mut [f64]);
+
+/// Conditions given by a closure `g(Y, p)`, with a finite-difference Jacobian unless one is
+/// given by [`with_jacobian`](Self::with_jacobian).
+///
+/// ```
+/// use bvp::*;
+/// // u'' = 0 on [0, 1] with the nonlinear conditions u(0)^2 = 4 (near u = 2) and u'(1) = 1.
+/// let sys = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = 0.0);
+/// let (a, b) = (Endpoint::start(0), Endpoint::end(0));
+/// let bc = FnConditions::new(2, move |y: &EndValues<'_>, _p: &[f64], g: &mut [f64]| {
+///     g[0] = y.get(a, 0, 0).powi(2) - 4.0;
+///     g[1] = y.get(b, 0, 1) - 1.0;
+/// })
+/// .with_jacobian(move |y: &EndValues<'_>, _p: &[f64], dgdy: &mut [f64], _dgdp: &mut [f64]| {
+///     let ny = y.as_slice().len();
+///     dgdy[y.index(a, 0, 0)] = 2.0 * y.get(a, 0, 0);
+///     dgdy[ny + y.index(b, 0, 1)] = 1.0;
+/// });
+/// let guess = |_x: f64, _r: usize, z: &mut [f64]| z.copy_from_slice(&[1.0, 1.0]);
+/// let prob = Problem::new(sys, bc, Domain::interval(0.0, 1.0)?)?;
+/// let sol = solve_from(&prob, &SolverOptions::default(), &Start::default().guess(&guess))?;
+/// assert!((sol.value(0.5, 0, 0)? - 2.5).abs() < 1e-10);
+/// # Ok::<(), BvpError>(())
+/// ```
+pub struct FnConditions<G, J = NoConditionsJacobian> {
     count: usize,
     residual: G,
+    jacobian: Option<J>,
 }
 
 impl<G> FnConditions<G>
@@ -444,18 +470,48 @@ where
 {
     /// `count` conditions computed by `residual`.
     pub fn new(count: usize, residual: G) -> Self {
-        Self { count, residual }
+        Self {
+            count,
+            residual,
+            jacobian: None,
+        }
     }
 }
 
-impl<G> Conditions for FnConditions<G>
+impl<G, J> FnConditions<G, J> {
+    /// Give the analytic Jacobian `jacobian(Y, p, dgdy, dgdp)`: `dg/dY` row-major
+    /// `count x Y.len()` (use [`EndValues::index`] for the columns) and `dg/dp` row-major
+    /// `count x np`, both zeroed on entry; only the nonzero entries need writing.
+    pub fn with_jacobian<K>(self, jacobian: K) -> FnConditions<G, K>
+    where
+        K: Fn(&EndValues<'_>, &[f64], &mut [f64], &mut [f64]),
+    {
+        FnConditions {
+            count: self.count,
+            residual: self.residual,
+            jacobian: Some(jacobian),
+        }
+    }
+}
+
+impl<G, J> Conditions for FnConditions<G, J>
 where
     G: Fn(&EndValues<'_>, &[f64], &mut [f64]),
+    J: Fn(&EndValues<'_>, &[f64], &mut [f64], &mut [f64]),
 {
     fn count(&self) -> usize {
         self.count
     }
     fn residual(&self, y: &EndValues<'_>, p: &[f64], g: &mut [f64]) {
         (self.residual)(y, p, g)
+    }
+    fn jacobian(&self, y: &EndValues<'_>, p: &[f64], dgdy: &mut [f64], dgdp: &mut [f64]) -> bool {
+        match &self.jacobian {
+            Some(jac) => {
+                jac(y, p, dgdy, dgdp);
+                true
+            }
+            None => false,
+        }
     }
 }

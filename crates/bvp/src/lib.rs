@@ -103,7 +103,10 @@ mod solver;
 mod sparse;
 
 pub use basis::Basis;
-pub use conditions::{Conditions, EndValues, Endpoint, FnConditions, LinearConditions, Side, Term};
+pub use conditions::{
+    Conditions, EndValues, Endpoint, FnConditions, LinearConditions, NoConditionsJacobian, Side,
+    Term,
+};
 pub use dense_lu::{SmallLu, ZeroPivot};
 pub use diagnostics::Diagnostics;
 pub use error::{BvpError, Singularity};

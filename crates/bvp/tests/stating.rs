@@ -261,3 +261,49 @@ fn a_uniform_start_fits_any_domain_end() {
     let sol = solve(&Problem::new(sys, bc, domain).unwrap(), &opts).unwrap();
     assert!((sol.value(b, 0, 0).unwrap() - b).abs() < 1e-12);
 }
+
+/// `u'' = 0`, `u(0)^2 = 4`, `u'(1) = 1` from `u = 1 + x`, with the conditions' Jacobian scaled by
+/// `scale` (1: exact).
+fn nonlinear_conditions(scale: f64) -> Result<Solution, BvpError> {
+    let sys = FnSystem::new(vec![2], |_x, _z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = 0.0
+    });
+    let (a, b) = (Endpoint::start(0), Endpoint::end(0));
+    let bc = FnConditions::new(2, move |y: &EndValues<'_>, _p: &[f64], g: &mut [f64]| {
+        g[0] = y.get(a, 0, 0).powi(2) - 4.0;
+        g[1] = y.get(b, 0, 1) - 1.0;
+    })
+    .with_jacobian(
+        move |y: &EndValues<'_>, _p: &[f64], dgdy: &mut [f64], _dgdp: &mut [f64]| {
+            let ny = y.as_slice().len();
+            dgdy[y.index(a, 0, 0)] = scale * 2.0 * y.get(a, 0, 0);
+            dgdy[ny + y.index(b, 0, 1)] = 1.0;
+        },
+    );
+    let guess = |x: f64, _r: usize, z: &mut [f64]| z.copy_from_slice(&[1.0 + x, 1.0]);
+    let prob = Problem::new(sys, bc, Domain::interval(0.0, 1.0).unwrap()).unwrap();
+    solve_from(
+        &prob,
+        &SolverOptions::default().with_tolerance(1e-10).unwrap(),
+        &Start::default().guess(&guess),
+    )
+}
+
+#[test]
+fn an_analytic_conditions_jacobian_is_used() {
+    let exact = nonlinear_conditions(1.0).unwrap();
+    assert!((exact.value(0.3, 0, 0).unwrap() - 2.3).abs() < 1e-10);
+    // A Jacobian off by a factor of 3 still converges (to the same answer), but only linearly.
+    match nonlinear_conditions(3.0) {
+        Ok(s) => {
+            assert!((s.value(0.3, 0, 0).unwrap() - 2.3).abs() < 1e-8);
+            assert!(
+                s.diagnostics().newton_iterations > exact.diagnostics().newton_iterations,
+                "{} vs {}",
+                s.diagnostics().newton_iterations,
+                exact.diagnostics().newton_iterations
+            );
+        }
+        Err(e) => assert!(matches!(e, BvpError::NewtonDiverged { .. }), "{e}"),
+    }
+}
