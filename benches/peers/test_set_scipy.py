@@ -4,10 +4,12 @@
 An independent check of which problems scipy solves: the same problems and parameters, reduced
 to first order, from a zero start on 11 uniform nodes, tol = the suite's tolerance (1e-6, 1e-9),
 max_nodes = 100000 (scipy's default of 1000 is too small for the layers), bc_tol = tol, analytic
-Jacobians (fun_jac), as a scipy user would call it. "solved" means status 0; the dense error is
-measured with the same references (exact solutions, or the Troesch first-integral quadrature) on
-the same kind of dense grid, and a run also counts as "within tolerance" when every state entry
-satisfies |e| <= tol + tol |u| there (scipy's tol bounds a residual, not the error).
+Jacobians (fun_jac), as a scipy user would call it. scipy reports success by status 0; the dense error is
+measured with the same references (exact solutions, the Troesch first-integral quadrature, or for
+Carrier's problem a Chebyshev verification started from scipy's answer) on the same kind of dense
+grid, and a run counts as solved when every state entry satisfies |e| <= tol + tol |u| there
+(scipy's tol bounds a residual, not the error). "unconfirmed": status 0, but no true solution
+was found near the answer.
 
 Run: python3 benches/peers/test_set_scipy.py   (needs numpy and scipy)
 """
@@ -91,6 +93,59 @@ def bratu_theta(lam):
         else:
             hi = mid
     return 0.5 * (lo + hi)
+
+
+def carrier_verified(eps, start, xs):
+    """Carrier's problem verified by Chebyshev collocation with Newton from `start` (a callable),
+    n = 64 .. 1024 until two successive n at which Newton converges agree to 1e-11 (as
+    reference.rs); None if that never happens."""
+    prev = None
+    for n in (64, 128, 256, 512, 1024):
+        x = np.cos(np.pi * np.arange(n + 1) / n)
+        c = np.where((np.arange(n + 1) == 0) | (np.arange(n + 1) == n), 2.0, 1.0) * (-1.0) ** np.arange(n + 1)
+        dx = x[:, None] - x[None, :]
+        d = (c[:, None] / c[None, :]) / (dx + np.eye(n + 1))
+        d -= np.diag(d.sum(axis=1))
+        d2 = d @ d
+        y = start(x).astype(float)
+        converged = False
+        for _ in range(40):
+            f = eps * d2 @ y + 2 * (1 - x * x) * y + y * y - 1
+            jac = eps * d2 + np.diag(2 * (1 - x * x) + 2 * y)
+            f[0], f[-1] = y[0], y[-1]
+            jac[0, :] = 0
+            jac[-1, :] = 0
+            jac[0, 0] = jac[-1, -1] = 1
+            step = np.linalg.solve(jac, f)
+            y = y - step
+            if not np.all(np.isfinite(step)):
+                break
+            if converged:
+                break  # one more step after convergence: at the rounding floor
+            # Quadratic convergence: a step below 1e-10 leaves an error at the rounding floor
+            # (which grows like n^2 and stalls a stricter test at large n).
+            converged = np.max(np.abs(step)) < 1e-10 * max(1.0, np.max(np.abs(y)))
+        if not (converged and np.all(np.isfinite(y))):
+            prev = None  # not converged at this n (under-resolved): try the next
+            continue
+        w = 1.0 / c
+        def interp(v, t):
+            diff = t[:, None] - x[None, :]
+            exact = diff == 0
+            diff[exact] = 1.0
+            k = w[None, :] / diff
+            out = (k @ v) / k.sum(axis=1)
+            rows, cols = np.nonzero(exact)
+            out[rows] = v[cols]
+            return out
+        vals = np.vstack([interp(y, xs), interp(d @ y, xs)])
+        if prev is not None:
+            diff = np.max(np.abs(prev[0] - vals[0]))
+            diff = max(diff, np.max(np.abs(prev[1] - vals[1]) / (1 + np.abs(vals[1]))))
+            if diff < 1e-11:
+                return vals
+        prev = vals
+    return None
 
 
 def cases():
@@ -230,6 +285,15 @@ def cases():
             lambda x, y, eps=eps: np.array([[z(x), o(x)], [(3 * y[0] ** 2 - 1) / eps, z(x)]]),
             lambda ya, yb, a=a: np.array([ya[0] + math.tanh(a), yb[0] - math.tanh(a)]),
             grid_reference(-1, 1, [0.0], ex))
+    for eps in [1e-1, 1e-2, 1e-3]:
+        def ref(sol, eps=eps):
+            xs = dense_grid(-1, 1, [-1.0, 1.0])
+            return xs, carrier_verified(eps, lambda t: sol.sol(t)[0], xs)
+        add("Carrier eps u'' + 2(1-x^2) u + u^2 = 1", eps, -1, 1, 2,
+            lambda x, y, eps=eps: np.vstack([y[1], (1 - 2 * (1 - x * x) * y[0] - y[0] ** 2) / eps]),
+            lambda x, y, eps=eps: np.array([[z(x), o(x)], [(-2 * (1 - x * x) - 2 * y[0]) / eps, z(x)]]),
+            lambda ya, yb: np.array([ya[0], yb[0]]),
+            ("verified", ref))
     return out
 
 
@@ -237,7 +301,9 @@ def main():
     rows = []
     print(f"{'problem':<44} {'param':>8} {'tol':>6} {'result':>8} {'nodes':>7} {'max error':>10} {'e/tol':>8}  time")
     for family, p, a, b, n, fun, jac, bc, ref in cases():
-        xr, yr = ref()
+        verified = isinstance(ref, tuple)
+        if not verified:
+            xr, yr = ref()
         for tol in (1e-6, 1e-9):
             x0 = np.linspace(a, b, 11)
             y0 = np.zeros((n, x0.size))
@@ -249,22 +315,32 @@ def main():
             except Exception as exc:  # scipy raises on singular Jacobians
                 ok, msg, sol = False, f"{type(exc).__name__}: {exc}", None
             dt = time.perf_counter() - t
+            status0 = ok
+            if ok and verified:
+                xr, yr = ref[1](sol)
+                if yr is None:
+                    ok = False
+                    msg = "status 0, but not confirmed: Chebyshev Newton from it settles on no solution"
             if ok:
                 y = sol.sol(xr)
                 e = np.abs(y - yr)
                 ratio = float(np.max(e / (tol + tol * np.abs(yr))))
                 err = float(np.max(e))
                 within = ratio <= 1.0
-                print(f"{family:<44} {p:>8.3g} {tol:>6.0e} {'solved':>8} {sol.x.size:>7} {err:>10.2e} {ratio:>8.2f}  {1e3 * dt:.1f} ms")
+                label = "solved" if within else "WRONG"
+                print(f"{family:<44} {p:>8.3g} {tol:>6.0e} {label:>8} {sol.x.size:>7} {err:>10.2e} {ratio:>8.2f}  {1e3 * dt:.1f} ms")
             else:
                 ratio, err, within = float('nan'), float('nan'), False
-                print(f"{family:<44} {p:>8.3g} {tol:>6.0e} {'refused':>8} {'-':>7} {'-':>10} {'-':>8}  {1e3 * dt:.1f} ms  {msg}")
-            rows.append((family, p, tol, ok, within))
+                label = "unconfirmed" if status0 else "refused"
+                print(f"{family:<44} {p:>8.3g} {tol:>6.0e} {label:>8} {'-':>7} {'-':>10} {'-':>8}  {1e3 * dt:.1f} ms  {msg}")
+            rows.append((family, p, tol, status0, within, ok))
             sys.stdout.flush()
-    solved = sum(r[3] for r in rows)
+    status0 = sum(r[3] for r in rows)
     within = sum(r[4] for r in rows)
-    print(f"test set: scipy solve_bvp solves {solved} of {len(rows)} runs (status 0); "
-          f"{within} of them also within |e| <= tol + tol |u| on the dense grid")
+    confirmed = sum(r[5] for r in rows)
+    print(f"test set: scipy solve_bvp solves {within} of {len(rows)} runs within |e| <= tol + tol |u| "
+          f"on the dense grid; status 0 on {status0} (of these {confirmed - within} above tolerance, "
+          f"{status0 - confirmed} unconfirmed)")
 
 
 if __name__ == "__main__":

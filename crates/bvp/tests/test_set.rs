@@ -1,7 +1,7 @@
 //! The test-set suite: standard boundary-value problems (boundary and interior layers, turning
 //! points, oscillatory, fourth order, a mixed-order system, nonlinear problems with small
 //! parameters down to 1e-4: Bratu to its fold, Troesch to lambda = 20, a nonlinear layer, the
-//! Allen-Cahn front), each at tolerances 1e-6 and 1e-9, all with the same options from the
+//! Allen-Cahn front, Carrier's problem), each at tolerances 1e-6 and 1e-9, all with the same options from the
 //! default start (no tuning per problem), analytic Jacobians throughout.
 //!
 //! Each `Ok` answer is checked off the mesh, on a dense grid with clusters in every layer,
@@ -27,7 +27,7 @@ use test_set::reference::{bratu_theta, erf, Troesch};
 
 /// Runs solved within tolerance today (of 2 tolerances x the cases of `problems::all`). Raise it
 /// when the solver solves more; never lower it.
-const SOLVED_FLOOR: usize = 78;
+const SOLVED_FLOOR: usize = 80;
 
 /// `(family, parameter, tol)` of the `Ok` answers whose dense error exceeds the tolerance today:
 /// silent wrong answers (issue 9, section 1), listed so that the suite shows them and fails on
@@ -51,7 +51,7 @@ fn dense_error(sol: &bvp::Solution, case: &Case, tol: f64) -> (f64, f64) {
     let mstar: usize = sol.orders().iter().sum();
     let mut state = vec![0.0; mstar];
     let (mut worst, mut max_abs) = (0.0f64, 0.0f64);
-    for (x, exact) in (case.reference)() {
+    for (x, exact) in (case.reference)(sol) {
         let r = sol.region_of(x).expect("check point inside the domain");
         sol.state_in_region(r, x, &mut state).expect("state");
         for (v, u) in state.iter().zip(&exact) {

@@ -6,13 +6,14 @@
 
 use bvp::*;
 
-use super::reference::{bratu_state, bratu_theta, erf, Troesch};
+use super::reference::{bratu_state, bratu_theta, carrier_verified, erf, Troesch};
 
 /// A solve of one problem with given options, from the default start.
 pub type SolveFn = Box<dyn Fn(&SolverOptions) -> Result<Solution, BvpError>>;
 
-/// Check points with the exact state there.
-pub type ReferenceFn = Box<dyn Fn() -> Vec<(f64, Vec<f64>)>>;
+/// Check points with the exact state there. Given the answer under test, which only a reference
+/// verified a posteriori (Carrier's problem) uses, as its starting point.
+pub type ReferenceFn = Box<dyn Fn(&Solution) -> Vec<(f64, Vec<f64>)>>;
 
 /// One problem at one parameter value.
 pub struct Case {
@@ -54,7 +55,7 @@ fn on_grid(
     layers: Vec<f64>,
     exact: impl Fn(f64) -> Vec<f64> + 'static,
 ) -> ReferenceFn {
-    Box::new(move || {
+    Box::new(move |_| {
         dense_grid(a, b, &layers)
             .into_iter()
             .map(|x| (x, exact(x)))
@@ -349,7 +350,7 @@ fn troesch(lambda: f64) -> Case {
         family: "Troesch u'' = lambda sinh(lambda u)",
         parameter: lambda,
         solve: solve_with(Problem::new(sys, bc, Domain::interval(0.0, 1.0).unwrap()).unwrap()),
-        reference: Box::new(move || Troesch::new(lambda).points()),
+        reference: Box::new(move |_| Troesch::new(lambda).points()),
     }
 }
 
@@ -413,6 +414,38 @@ fn allen_cahn(eps: f64) -> Case {
     }
 }
 
+/// Carrier's problem `eps u'' + 2 (1 - x^2) u + u^2 = 1`, `u(+-1) = 0` (Carrier and Pearson;
+/// Bender and Orszag section 9.7): boundary layers, and for small `eps` several solutions, some
+/// with interior spikes. No closed form: an answer is verified by Chebyshev collocation started
+/// from it (`reference::carrier_verified`), which converges to the true solution nearest it.
+fn carrier(eps: f64) -> Case {
+    let sys = FnSystem::new(vec![2], move |x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = (1.0 - 2.0 * (1.0 - x * x) * z[0] - z[0] * z[0]) / eps
+    })
+    .with_jacobian(
+        move |x, _r, z: &[f64], _p: &[f64], j: &mut [f64], _: &mut [f64]| {
+            j[0] = (-2.0 * (1.0 - x * x) - 2.0 * z[0]) / eps
+        },
+    );
+    let bc = LinearConditions::new()
+        .dirichlet(Endpoint::start(0), 0, 0.0)
+        .dirichlet(Endpoint::end(0), 0, 0.0);
+    Case {
+        family: "Carrier eps u'' + 2(1-x^2) u + u^2 = 1",
+        parameter: eps,
+        solve: solve_with(Problem::new(sys, bc, Domain::interval(-1.0, 1.0).unwrap()).unwrap()),
+        reference: Box::new(move |sol: &Solution| {
+            let xs = dense_grid(-1.0, 1.0, &[-1.0, 1.0]);
+            let start = |x: f64| sol.value(x, 0, 0).unwrap_or(0.0);
+            let verified = carrier_verified(eps, &start, &xs).unwrap_or_else(|why| panic!("{why}"));
+            xs.into_iter()
+                .zip(verified)
+                .map(|(x, v)| (x, v.to_vec()))
+                .collect()
+        }),
+    }
+}
+
 /// Every problem of the suite at every parameter value.
 pub fn all() -> Vec<Case> {
     let mut cases = Vec::new();
@@ -451,6 +484,9 @@ pub fn all() -> Vec<Case> {
     }
     for eps in [1e-1, 1e-2, 1e-3] {
         cases.push(allen_cahn(eps));
+    }
+    for eps in [1e-1, 1e-2, 1e-3] {
+        cases.push(carrier(eps));
     }
     cases
 }

@@ -168,3 +168,133 @@ impl Troesch {
             .collect()
     }
 }
+
+/// Carrier's problem `eps u'' + 2 (1 - x^2) u + u^2 = 1`, `u(+-1) = 0`, which has several
+/// solutions for small `eps` and no closed form, verified a posteriori by an independent
+/// discretization: Chebyshev collocation on `n + 1` points (Trefethen, *Spectral Methods in
+/// MATLAB*, ch. 6) with Newton started from the answer under test (`start`), on `n = 64, 128,
+/// ..., 1024` until two successive `n` at which Newton converges agree to `1e-11` at the check
+/// points. Newton from a
+/// nearby point converges to the isolated true solution close to that answer, so an answer far
+/// from every solution is not confirmed. Returns `[u, u']` at each of `xs`, or why not.
+pub fn carrier_verified(
+    eps: f64,
+    start: &dyn Fn(f64) -> f64,
+    xs: &[f64],
+) -> Result<Vec<[f64; 2]>, String> {
+    let mut previous: Option<Vec<[f64; 2]>> = None;
+    for n in [64usize, 128, 256, 512, 1024] {
+        // Newton may fail on an under-resolving n: try the next.
+        let Ok(values) = chebyshev_carrier(eps, start, n, xs) else {
+            previous = None;
+            continue;
+        };
+        if let Some(prev) = &previous {
+            let diff = prev
+                .iter()
+                .zip(&values)
+                .map(|(a, b)| {
+                    (a[0] - b[0])
+                        .abs()
+                        .max((a[1] - b[1]).abs() / (1.0 + b[1].abs()))
+                })
+                .fold(0.0f64, f64::max);
+            if diff < 1e-11 {
+                return Ok(values);
+            }
+        }
+        previous = Some(values);
+    }
+    Err(format!(
+        "Carrier eps = {eps}: Chebyshev collocation did not settle by n = 1024"
+    ))
+}
+
+fn chebyshev_carrier(
+    eps: f64,
+    start: &dyn Fn(f64) -> f64,
+    n: usize,
+    xs: &[f64],
+) -> Result<Vec<[f64; 2]>, String> {
+    use faer::linalg::solvers::Solve;
+    use faer::Mat;
+    let x: Vec<f64> = (0..=n).map(|j| (PI * j as f64 / n as f64).cos()).collect();
+    let c =
+        |j: usize| if j == 0 || j == n { 2.0 } else { 1.0 } * if j % 2 == 0 { 1.0 } else { -1.0 };
+    // First-derivative matrix with the negative-sum trick for the diagonal.
+    let mut d = Mat::<f64>::zeros(n + 1, n + 1);
+    for i in 0..=n {
+        let mut row = 0.0;
+        for j in 0..=n {
+            if i != j {
+                let v = c(i) / c(j) / (x[i] - x[j]);
+                d[(i, j)] = v;
+                row += v;
+            }
+        }
+        d[(i, i)] = -row;
+    }
+    let d2 = &d * &d;
+    let mut y = Mat::<f64>::from_fn(n + 1, 1, |i, _| start(x[i]));
+    let mut converged = false;
+    for _ in 0..40 {
+        let d2y = &d2 * &y;
+        let mut jac = Mat::<f64>::zeros(n + 1, n + 1);
+        let mut f = Mat::<f64>::zeros(n + 1, 1);
+        for i in 0..=n {
+            if i == 0 || i == n {
+                jac[(i, i)] = 1.0;
+                f[(i, 0)] = y[(i, 0)];
+                continue;
+            }
+            for j in 0..=n {
+                jac[(i, j)] = eps * d2[(i, j)];
+            }
+            let yi = y[(i, 0)];
+            jac[(i, i)] += 2.0 * (1.0 - x[i] * x[i]) + 2.0 * yi;
+            f[(i, 0)] = eps * d2y[(i, 0)] + 2.0 * (1.0 - x[i] * x[i]) * yi + yi * yi - 1.0;
+        }
+        let dy = jac.partial_piv_lu().solve(&f);
+        let (mut step, mut size) = (0.0f64, 1.0f64);
+        for i in 0..=n {
+            y[(i, 0)] -= dy[(i, 0)];
+            step = step.max(dy[(i, 0)].abs());
+            size = size.max(y[(i, 0)].abs());
+        }
+        if !step.is_finite() {
+            return Err(format!(
+                "Carrier eps = {eps}: Chebyshev Newton blew up (n = {n})"
+            ));
+        }
+        if converged {
+            break; // one more step after convergence: at the rounding floor
+        }
+        // Quadratic convergence: a step below 1e-10 leaves an error at the rounding floor (which
+        // grows like n^2 and stalls a stricter test at large n).
+        converged = step < 1e-10 * size;
+    }
+    if !converged {
+        return Err(format!(
+            "Carrier eps = {eps}: Chebyshev Newton did not converge (n = {n})"
+        ));
+    }
+    let dy = &d * &y;
+    // Barycentric interpolation on Chebyshev points (weights (-1)^j, halved at the ends).
+    let interp = |v: &Mat<f64>, t: f64| {
+        let (mut num, mut den) = (0.0, 0.0);
+        for j in 0..=n {
+            let diff = t - x[j];
+            if diff == 0.0 {
+                return v[(j, 0)];
+            }
+            let w = 1.0 / c(j) / diff;
+            num += w * v[(j, 0)];
+            den += w;
+        }
+        num / den
+    };
+    Ok(xs
+        .iter()
+        .map(|&t| [interp(&y, t), interp(&dy, t)])
+        .collect())
+}
