@@ -220,7 +220,7 @@ fn chebyshev_carrier(
     use faer::Mat;
     let x: Vec<f64> = (0..=n).map(|j| (PI * j as f64 / n as f64).cos()).collect();
     let c =
-        |j: usize| if j == 0 || j == n { 2.0 } else { 1.0 } * if j % 2 == 0 { 1.0 } else { -1.0 };
+        |j: usize| if j == 0 || j == n { 2.0 } else { 1.0 } * if j & 1 == 0 { 1.0 } else { -1.0 };
     // First-derivative matrix with the negative-sum trick for the diagonal.
     let mut d = Mat::<f64>::zeros(n + 1, n + 1);
     for i in 0..=n {
