@@ -61,6 +61,8 @@ def run_rust(filter_regex):
             continue  # from an earlier run
         with open(os.path.join(os.path.dirname(est), "benchmark.json")) as f:
             bench = json.load(f)
+        if bench.get("group_id") != "half_ring":
+            continue  # other groups of the bench (fresh workspaces, dense evaluation, ...)
         m = re.match(r"(\w+?)_k(\d+)$", bench.get("function_id") or "")
         if not m or bench.get("value_str") is None:
             continue
