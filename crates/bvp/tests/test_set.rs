@@ -15,6 +15,8 @@
 //! `solve_bvp`; `crates/bvp/TESTSET.md` records both counts.
 
 mod test_set {
+    pub mod linear;
+    pub mod nonlinear;
     pub mod problems;
     pub mod reference;
 }
