@@ -37,10 +37,19 @@
 //! tables between solves (one per thread).
 //!
 //! ## Main types
-//! - [`OdeSystem`] (or [`FnSystem`] for closures): orders, `f`, optional Jacobian.
-//! - [`Conditions`]: [`LinearConditions`] as sparse rows, or any residual ([`FnConditions`]).
+//! - [`OdeSystem`] (or [`FnSystem`] for closures, told the region with
+//!   [`FnSystem::with_regions`], with an analytic Jacobian by [`FnSystem::with_jacobian`]):
+//!   orders, `f`, optional Jacobian.
+//! - [`Conditions`]: [`LinearConditions`] as sparse rows (with helpers for the common cases:
+//!   [`dirichlet`](LinearConditions::dirichlet), [`derivative`](LinearConditions::derivative),
+//!   [`robin`](LinearConditions::robin), [`periodic`](LinearConditions::periodic),
+//!   [`jump`](LinearConditions::jump), [`continuous`](LinearConditions::continuous)), or any
+//!   residual ([`FnConditions`]).
 //! - [`Domain`] with interfaces, [`Problem`], [`SolverOptions`], [`Start`] for warm starts.
-//! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; [`Diagnostics`].
+//! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; the nodes and states in bulk
+//!   ([`nodes`](Solution::nodes), [`states`](Solution::states), [`states_at`](Solution::states_at)
+//!   as faer matrices, like scipy's `sol.x`, `sol.y`, `sol.sol(x)`; as nalgebra's `DVector` and
+//!   `DMatrix` with the optional feature `nalgebra`); [`Diagnostics`].
 //! - [`solve`], [`solve_from`], [`solve_with`] (explicit [`Workspace`]), [`solve_on_mesh`],
 //!   [`continuation`].
 //! - [`BvpError`]: every failure, typed, carrying its values.
@@ -116,13 +125,16 @@ mod solver;
 mod sparse;
 mod workspace;
 
-pub use conditions::{Conditions, EndValues, Endpoint, FnConditions, LinearConditions, Side, Term};
+pub use conditions::{
+    Conditions, EndValues, Endpoint, FnConditions, LinearConditions, NoConditionsJacobian, Side,
+    Term,
+};
 pub use continuation::{continuation, continuation_with};
 pub use diagnostics::{Diagnostics, NewtonAttempt};
 pub use error::{BvpError, Singularity};
 pub use mesh::Mesh;
 pub use options::{LinearSolver, SolverOptions};
-pub use problem::{Domain, FnSystem, OdeSystem, Problem};
+pub use problem::{Domain, FnSystem, NoJacobian, OdeSystem, Problem};
 pub use solution::Solution;
 pub use solver::{
     solve, solve_from, solve_on_mesh, solve_on_mesh_with, solve_with, Start, StateGuess,
