@@ -65,7 +65,7 @@ impl fmt::Display for Parameter {
 #[non_exhaustive]
 pub enum ModelError {
     /// The value is NaN or infinite.
-    #[error("{parameter} = {value} {unit}: must be finite")]
+    #[error("{parameter} = {}{}{unit}: must be finite", crate::units::show(*value), if unit.is_empty() { "" } else { " " })]
     NonFinite {
         /// Which input.
         parameter: Parameter,
@@ -75,7 +75,7 @@ pub enum ModelError {
         unit: &'static str,
     },
     /// The value must be strictly positive.
-    #[error("{parameter} = {value} {unit}: must be > 0")]
+    #[error("{parameter} = {}{}{unit}: must be > 0", crate::units::show(*value), if unit.is_empty() { "" } else { " " })]
     NotPositive {
         /// Which input.
         parameter: Parameter,
@@ -85,7 +85,7 @@ pub enum ModelError {
         unit: &'static str,
     },
     /// The value must not be negative.
-    #[error("{parameter} = {value} {unit}: must be >= 0")]
+    #[error("{parameter} = {}{}{unit}: must be >= 0", crate::units::show(*value), if unit.is_empty() { "" } else { " " })]
     Negative {
         /// Which input.
         parameter: Parameter,
@@ -102,6 +102,42 @@ pub enum ModelError {
     MembraneSpeed {
         /// The value of `wbar^2`.
         wbar2: f64,
+    },
+    /// The band is not thin: `h >= a0`. The thin-ring model (Dodge 1965, Eq. 1; docs/MATH.md
+    /// section 1) needs `h` much smaller than `a0`.
+    #[error(
+        "thickness h = {} {unit} is not below radius a0 = {} {unit} (h/a0 = {}): must be \
+         h < a0; the thin-ring model needs h much smaller than a0",
+        crate::units::show(*thickness), crate::units::show(*radius), crate::units::show(*ratio)
+    )]
+    NotThin {
+        /// Thickness, as given.
+        thickness: f64,
+        /// Radius, as given.
+        radius: f64,
+        /// Their unit as given.
+        unit: &'static str,
+        /// `h / a0`.
+        ratio: f64,
+    },
+    /// A non-zero input is so small that its dimensionless group underflows to zero (e.g.
+    /// `Omega = 1e-300 rpm` gives `wbar^2 = 0`): the model would silently treat it as zero.
+    #[error(
+        "{parameter} = {} {unit}: too small: {group} underflows to 0 (give 0 for {zero} \
+         or a value whose {group} is a normal number)",
+        crate::units::show(*value)
+    )]
+    Underflow {
+        /// Which input.
+        parameter: Parameter,
+        /// The value given.
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+        /// The group that underflowed.
+        group: Parameter,
+        /// What zero means for this input ("rest", "no load").
+        zero: &'static str,
     },
     /// The discriminant of the cubic stays negative for every `0 < wbar^2 < 1`: the ring has
     /// no critical speed below its membrane wave speed.
@@ -123,7 +159,9 @@ impl ModelError {
         match self {
             ModelError::NonFinite { parameter, .. }
             | ModelError::NotPositive { parameter, .. }
-            | ModelError::Negative { parameter, .. } => *parameter,
+            | ModelError::Negative { parameter, .. }
+            | ModelError::Underflow { parameter, .. } => *parameter,
+            ModelError::NotThin { .. } => Parameter::Thickness,
             ModelError::MembraneSpeed { .. } | ModelError::NoCriticalSpeed { .. } => {
                 Parameter::Wbar2
             }
