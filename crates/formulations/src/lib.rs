@@ -379,6 +379,7 @@ fn map_error(c: &Coefficients, method: Method, e: BvpError) -> FormulationError 
                     max_intervals,
                     intervals,
                     best_error,
+                    ..
                 } = source
                 {
                     return FormulationError::MeshLimit {
