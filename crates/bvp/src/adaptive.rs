@@ -24,12 +24,24 @@ use crate::workspace::Workspace;
 /// which selection falls back to uniform halving of the best mesh.
 const STALL_PASSES: usize = 2;
 
+/// Passes without a new best error on meshes of any size after which selection falls back to
+/// uniform halving of the best mesh: equidistribution can cycle between meshes of about the same
+/// size when the tolerance varies sharply along the solution (`atol` near the zeros of an
+/// oscillatory `u'''`, `rtol |u|` elsewhere), never meeting it. Counted only once the best
+/// scaled error is within [`IDLE_RATIO`] of the tolerance: far from it the estimates of coarse
+/// meshes say little (Troesch's layer at `lambda = 20` raises them over the first passes).
+const IDLE_PASSES: usize = 4;
+
+/// See [`IDLE_PASSES`].
+const IDLE_RATIO: f64 = 100.0;
+
 /// The best solution reached, for [`BvpError::MeshLimit`].
 struct Best {
     ratio: f64,
     intervals: usize,
     solution: Option<Solution>,
     stalled: usize,
+    idle: usize,
 }
 
 impl Best {
@@ -64,6 +76,7 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
         intervals: 0,
         solution: None,
         stalled: 0,
+        idle: 0,
     };
     if setup.mesh.intervals() > opts.max_intervals {
         return Err(best.mesh_limit(opts.max_intervals));
@@ -198,16 +211,23 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
                     Some(coarse.mesh.clone()),
                 )),
                 stalled: 0,
+                idle: 0,
             };
-        } else if fine.mesh.intervals() > 2 * best.intervals {
-            // No better than the best pass on a mesh more than twice as fine: selection is
-            // running away.
-            best.stalled += 1;
+        } else {
+            if best.ratio <= IDLE_RATIO {
+                best.idle += 1;
+                if fine.mesh.intervals() > 2 * best.intervals {
+                    // No better than the best pass on a mesh more than twice as fine:
+                    // selection is running away.
+                    best.stalled += 1;
+                }
+            }
         }
 
         // The next pair.
         let proposal = next_mesh(&coarse.mesh, &est);
-        let restart_uniform = !uniform && best.stalled >= STALL_PASSES;
+        let restart_uniform =
+            !uniform && (best.stalled >= STALL_PASSES || best.idle >= IDLE_PASSES);
         let next = if restart_uniform {
             // Back to the best mesh reached, halved uniformly from there on.
             uniform = true;

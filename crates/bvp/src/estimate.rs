@@ -56,7 +56,9 @@ impl Estimate {
 
     /// Adds the rounding floor `floor[c]` (an absolute error per state entry) to every
     /// subinterval's estimate and recomputes the ratios: the error of the returned solution is
-    /// its discretization error plus its rounding error.
+    /// its discretization error plus its rounding error. (The largest response over the mesh,
+    /// not the local one: the rounding error is global, and the local response near a zero of
+    /// `z` underestimated the soft ring's error there.)
     pub fn add_floor(&mut self, floor: &[f64]) {
         let mstar = floor.len();
         for (q, r) in self.ratio.iter_mut().enumerate() {
@@ -151,9 +153,17 @@ pub(crate) fn estimate(
     let mut local = vec![0.0f64; nint * mstar];
     let mut scale = vec![0.0f64; nint * mstar];
     let mut diff = vec![0.0f64; mstar];
+    // The previous point's fine values and the largest step between neighbouring points
+    // (subinterval ends included), per state entry: a lower bound of `|u|` between them.
+    let mut prev = vec![0.0f64; mstar];
+    let mut step = vec![0.0f64; mstar];
     for (q, iv) in coarse.intervals.iter().enumerate() {
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
+        // The fine solution at the subinterval's start.
+        let start = &fine.z[fine.intervals[2 * q].state..fine.intervals[2 * q].state + mstar];
+        prev.copy_from_slice(start);
+        step.iter_mut().for_each(|s| *s = 0.0);
         for (sample, &(t, half, tf)) in SAMPLES.iter().enumerate() {
             let first_sample = sample == 0;
             match lay.sample(t) {
@@ -177,12 +187,26 @@ pub(crate) fn estimate(
                 let l = q * mstar + c;
                 local[l] = local[l].max(dv);
                 scale[l] = if first_sample {
-                    vf[c].abs()
+                    vf[c].abs().min(prev[c].abs())
                 } else {
                     scale[l].min(vf[c].abs())
                 };
+                step[c] = step[c].max((vf[c] - prev[c]).abs());
+                prev[c] = vf[c];
                 diff[c] = diff[c].max(dv);
             }
+        }
+        // The end of the subinterval, then the magnitude's lower bound: `u` may dip below the
+        // smallest sampled magnitude between samples, by up to half a step near a zero
+        // (a sign change between neighbours makes the bound 0). Without it, oscillatory
+        // components (`u'''` of a periodic `sin(37 x)`) were accepted with 2.5 times their
+        // tolerance near their zeros, where the tolerance is `atol`.
+        let fe = &fine.intervals[2 * q + 1];
+        let end = &fine.z[fe.state + mstar..fe.state + 2 * mstar];
+        for c in 0..mstar {
+            let l = q * mstar + c;
+            step[c] = step[c].max((end[c] - prev[c]).abs());
+            scale[l] = (scale[l].min(end[c].abs()) - 0.5 * step[c]).max(0.0);
         }
     }
     // Pass 2: orders per state entry, then the scaled estimate per subinterval.

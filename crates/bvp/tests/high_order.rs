@@ -35,20 +35,22 @@ fn problem(m: usize) -> Problem<impl OdeSystem, LinearConditions> {
 #[test]
 fn orders_nine_to_twelve_at_k_seven_meet_the_tolerance_off_the_mesh() {
     // Every derivative below m is controlled, pointwise (atol + rtol |u^(j)(x)|: near the zeros
-    // of u^(j) the tolerance is atol); u^(m-1), about 2^(m-1) large, carries a rounding floor
-    // estimated near 1e-6 for m = 12 (and refused below that), so 1e-5 is asked for.
+    // of u^(j) the tolerance is atol); the high derivatives, about 2^j large, carry a rounding
+    // floor, compared with atol near their zeros: for m = 12 it is estimated at 2.5e-5 there (and
+    // 1e-5 is refused as unattainable), so 3e-5 is asked for; 1e-5 for m = 9..11.
     for m in 9..=12 {
         let prob = problem(m);
+        let tol = if m == 12 { 3e-5 } else { 1e-5 };
         let opts = SolverOptions::default()
             .with_k(7)
             .unwrap()
-            .with_tolerance(1e-5)
+            .with_tolerance(tol)
             .unwrap();
         let sol = solve(&prob, &opts).unwrap_or_else(|e| panic!("m = {m}: {e}"));
         let mut worst: f64 = 0.0;
         for i in 0..997 {
             let x = (i as f64 + 0.433) / 997.0;
-            for j in [0, m / 2, m - 1] {
+            for j in 0..m {
                 let e = (sol.value(x, 0, j).unwrap() - exact(x, j)).abs();
                 worst = worst.max(e / (opts.atol + opts.rtol * exact(x, j).abs()));
             }

@@ -238,6 +238,22 @@ fn check_contract(
     opts: &SolverOptions,
 ) -> Result<(), TestCaseError> {
     let result = contract(sys, bc, domain, opts);
+    // A refusal as unattainable is within the contract when it is the pointwise tolerance that is
+    // tight: `atol` near a zero of a large `u^(j)` (`u''' ~ 1e4` for the periodic draws) below
+    // its rounding floor (the survey below: 1 of 300 periodic draws, 2.7e-9 against 2.3e-9).
+    if let Err(BvpError::Unattainable {
+        requested,
+        attainable,
+        ..
+    }) = &result
+    {
+        prop_assert!(
+            attainable > requested && *requested < 1e-7,
+            "refused as unattainable at a loose tolerance: {:?}",
+            result.err()
+        );
+        return Ok(());
+    }
     prop_assert!(
         result.is_ok(),
         "a regular linear problem refused: {:?}",
@@ -463,7 +479,10 @@ fn survey_of_the_tolerance_contract() {
                         );
                     }
                 }
-                Err(_) => refused += 1,
+                Err(e) => {
+                    refused += 1;
+                    println!("{kind}: refused {e}");
+                }
             }
         }
         println!(

@@ -29,14 +29,14 @@ use test_set::reference::{bratu_theta, erf, Troesch};
 
 /// Runs solved within tolerance today (of 2 tolerances x the cases of `problems::all`). Raise it
 /// when the solver solves more; never lower it.
-const SOLVED_FLOOR: usize = 80;
+const SOLVED_FLOOR: usize = 85;
 
 /// `(family, parameter, tol)` of the `Ok` answers whose dense error exceeds the tolerance today:
 /// silent wrong answers (issue 9, section 1), listed so that the suite shows them and fails on
 /// any other. A listed run that stops being wrong also fails the suite, so the list can only
-/// shrink: remove it then. Measured: the oscillatory problem at `eps = 1e-3`, tol 1e-9, is `Ok`
-/// on 142 subintervals with a dense error 1.03x its tolerance.
-const KNOWN_WRONG: &[(&str, f64, f64)] = &[("oscillatory eps u'' + u = 0", 1e-3, 1e-9)];
+/// shrink: remove it then. Empty since the estimate bounds `|u|` from below between its samples
+/// (the oscillatory problem at `eps = 1e-3`, tol 1e-9, was `Ok` at 1.03x its tolerance before).
+const KNOWN_WRONG: &[(&str, f64, f64)] = &[];
 
 struct Run {
     family: &'static str,
