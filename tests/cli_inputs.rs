@@ -248,15 +248,21 @@ fn the_mesh_limit_message_says_what_to_change() {
         err.contains("below the solver's first mesh; raise it with --max-intervals"),
         "{err}"
     );
+    // The limit is checked against the meshes actually solved: a limit equal to the finest
+    // mesh of the default solve changes nothing.
+    let free = json(&["solve", "--method", "colloc-ring", "--json"]);
+    let finest = free["diagnostics"]["solver"]["intervals"].as_u64().unwrap();
+    let limit = finest.to_string();
     let v = json(&[
         "solve",
         "--method",
         "colloc-ring",
         "--max-intervals",
-        "40",
+        &limit,
         "--json",
     ]);
-    assert_eq!(v["diagnostics"]["solver"]["intervals"], 16);
+    assert_eq!(v["diagnostics"]["solver"]["intervals"], finest, "{v}");
+    assert_eq!(v["z"], free["z"]);
 }
 
 #[test]
