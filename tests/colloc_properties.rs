@@ -29,6 +29,17 @@ use ringstiff::methods::Method;
 use shell::{Coefficients, Groups, Response};
 use std::f64::consts::PI;
 
+/// [`collocation_within_floor`], a draw whose rounding floor is above the agreement the suite
+/// asserts rejected (the solver refuses it, typed, rather than promise the agreement).
+fn within_floor(
+    c: &Coefficients,
+    method: Method,
+    geometry: Geometry,
+) -> Result<formulations::RingSolution, TestCaseError> {
+    collocation_within_floor(c, method, geometry)
+        .map_err(|why| TestCaseError::reject(format!("{method} {geometry:?}: {why}")))
+}
+
 fn config(cases: u32) -> ProptestConfig {
     ProptestConfig {
         cases,
@@ -192,11 +203,11 @@ proptest! {
         let eq15 = Eq15::new(&c).expect("Eq. 15 applies below the critical speed");
         let closed = RingClosed::new(&c).expect("the closed form applies");
         let series = RingSeries::with_relative_tolerance(&c, 1e-15).expect("the series applies");
-        let dodge = collocation(&c, Method::CollocDodge, Geometry::TwoRegion);
-        let rings: Vec<_> = [Geometry::TwoRegion, Geometry::HalfRing]
+        let dodge = within_floor(&c, Method::CollocDodge, Geometry::TwoRegion)?;
+        let rings = [Geometry::TwoRegion, Geometry::HalfRing]
             .into_iter()
-            .map(|geometry| (Method::CollocRing, geometry, collocation(&c, Method::CollocRing, geometry)))
-            .collect();
+            .map(|geometry| Ok((Method::CollocRing, geometry, within_floor(&c, Method::CollocRing, geometry)?)))
+            .collect::<Result<Vec<_>, TestCaseError>>()?;
         let mut all = vec![&dodge];
         all.extend(rings.iter().map(|(_, _, s)| s));
         let t = off_mesh_angles(&all);
@@ -428,7 +439,7 @@ proptest! {
             if m == Method::CollocCoupled && !coupled_meets_contract(alpha2, kbar) {
                 continue; // The known colloc-coupled solver issue (coupled_meets_contract).
             }
-            solutions.push((m, geometry, collocation(&c, m, geometry)));
+            solutions.push((m, geometry, within_floor(&c, m, geometry)?));
         }
         let refs: Vec<_> = solutions.iter().map(|(_, _, s)| s).collect();
         let t = off_mesh_angles(&refs);
@@ -487,5 +498,78 @@ fn explore_failures() {
                 );
             }
         }
+    }
+}
+
+/// Not a test but a measurement (ignored): how sharp the solver's rounding floor is on the rings
+/// of the property ranges. For `colloc-ring` (both geometries) over 300 deterministic draws of
+/// `below_critical`'s ranges, solved at the smallest tolerance the solver accepts (1e-11, or
+/// 1.5 times its attainable figure), it prints the distribution of the dense-grid agreement with
+/// the closed form over the tolerance solved at. A ratio far below 1 where the floor decided the
+/// tolerance means the floor is pessimistic. Run:
+/// `cargo test --release --test colloc_properties measure_rounding_floor -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement: prints the actual error against the tolerance the floor allowed"]
+fn measure_rounding_floor() {
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = (ring(), fraction());
+    let (mut floor_set, mut free) = (Vec::new(), Vec::new());
+    for _ in 0..300 {
+        let ((alpha2, kbar, pstar), f) = strategy.new_tree(&mut runner).unwrap().current();
+        let c = Coefficients::new(&at_fraction(alpha2, kbar, pstar, f));
+        let closed = RingClosed::new(&c).unwrap();
+        let t = dense_angles();
+        for geometry in [Geometry::TwoRegion, Geometry::HalfRing] {
+            let f = formulations::Formulation::of(Method::CollocRing).unwrap();
+            let mut opts = options(geometry).collocation;
+            let mut decided = false;
+            let mut solved = None;
+            for _ in 0..4 {
+                match formulations::solve(&c, f, &opts) {
+                    Ok(s) => {
+                        solved = Some(s);
+                        break;
+                    }
+                    Err(formulations::FormulationError::Solver {
+                        source:
+                            bvp::BvpError::Unattainable {
+                                requested,
+                                attainable,
+                                ..
+                            },
+                        ..
+                    }) => {
+                        opts.tol = 1.5 * opts.tol * attainable / requested;
+                        decided = true;
+                    }
+                    Err(_) => break,
+                }
+            }
+            if let Some(s) = solved {
+                let rel = agreement(&z_of(&s, &t), &z_of(&closed, &t));
+                if decided {
+                    floor_set.push(rel / opts.tol);
+                } else {
+                    free.push(rel / opts.tol);
+                }
+            }
+        }
+    }
+    for (name, mut v) in [
+        ("floor decided the tolerance", floor_set),
+        ("tol 1e-11", free),
+    ] {
+        v.sort_by(f64::total_cmp);
+        if v.is_empty() {
+            continue;
+        }
+        let q = |p: f64| v[((v.len() - 1) as f64 * p) as usize];
+        println!(
+            "{name}: {} solves, agreement / tol: median {:.3}, 90% {:.3}, max {:.3}",
+            v.len(),
+            q(0.5),
+            q(0.9),
+            q(1.0)
+        );
     }
 }

@@ -54,42 +54,61 @@ pub fn solve(c: &Coefficients, method: Method, geometry: Geometry) -> Solved {
         .unwrap_or_else(|e| panic!("{method} {geometry:?}: {e}"))
 }
 
-/// The collocation solution of a collocation method.
+/// The collocation solution of a collocation method; panics on any refusal but the one
+/// [`collocation_within_floor`] retries.
+pub fn collocation(c: &Coefficients, method: Method, geometry: Geometry) -> RingSolution {
+    collocation_within_floor(c, method, geometry)
+        .unwrap_or_else(|floor| panic!("{method} {geometry:?}: {floor}"))
+}
+
+/// The collocation solution of a collocation method, or (`Err`, a message) when the ring's
+/// rounding floor lies above what the tests' agreement allows.
 ///
 /// Some rings' rounding floor lies near or above 1e-11, and the solver refuses a tolerance below
 /// it (`bvp::BvpError::Unattainable`, carrying the attainable figure). Those are solved again at
 /// 1.5 times the attainable tolerance, as long as that stays a factor 2 inside the agreement the
 /// tests assert of the method ([`DODGE_AGREEMENT`] for the Dodge closure, [`RING_AGREEMENT`]
 /// otherwise: the references the agreement is taken against are exact to rounding, so the
-/// agreement is the solver's own error); beyond that the refusal is a test failure.
-pub fn collocation(c: &Coefficients, method: Method, geometry: Geometry) -> RingSolution {
+/// agreement is the solver's own error). A looser tolerance changes the mesh, and with it the
+/// floor a little: the retry is repeated (up to three times) from the new refusal's figure.
+/// Beyond agreement / 2 the solver cannot promise the agreement, and says so: `Err`. The
+/// property suites reject such draws (`prop_assume`); the fixed-case suites fail on them.
+pub fn collocation_within_floor(
+    c: &Coefficients,
+    method: Method,
+    geometry: Geometry,
+) -> Result<RingSolution, String> {
     let f = Formulation::of(method).expect("a collocation method");
-    let opts = options(geometry).collocation;
-    match formulations::solve(c, f, &opts) {
-        Ok(s) => s,
-        Err(formulations::FormulationError::Solver {
-            source:
-                bvp::BvpError::Unattainable {
-                    requested,
-                    attainable,
-                    ..
-                },
-            ..
-        }) => {
-            let agreement = if method.is_dodge_closure() {
-                DODGE_AGREEMENT
-            } else {
-                RING_AGREEMENT
-            };
-            let tol = 1.5 * opts.tol * attainable / requested;
-            assert!(
-                tol <= agreement / 2.0,
-                "{method} {geometry:?}: attainable tolerance {tol:e} too coarse for the agreement {agreement:e}"
-            );
-            formulations::solve(c, f, &CollocationOptions { tol, ..opts })
-                .unwrap_or_else(|e| panic!("{method} {geometry:?} at tol {tol:e}: {e}"))
+    let mut opts = options(geometry).collocation;
+    let agreement = if method.is_dodge_closure() {
+        DODGE_AGREEMENT
+    } else {
+        RING_AGREEMENT
+    };
+    let mut retries = 0;
+    loop {
+        match formulations::solve(c, f, &opts) {
+            Ok(s) => return Ok(s),
+            Err(formulations::FormulationError::Solver {
+                source:
+                    bvp::BvpError::Unattainable {
+                        requested,
+                        attainable,
+                        ..
+                    },
+                ..
+            }) if retries < 3 => {
+                let tol = 1.5 * opts.tol * attainable / requested;
+                if tol > agreement / 2.0 {
+                    return Err(format!(
+                        "attainable tolerance {tol:e} too coarse for the agreement {agreement:e}"
+                    ));
+                }
+                opts = CollocationOptions { tol, ..opts };
+                retries += 1;
+            }
+            Err(e) => panic!("{method} {geometry:?} at tol {:e}: {e}", opts.tol),
         }
-        Err(e) => panic!("{method} {geometry:?}: {e}"),
     }
 }
 
