@@ -1,4 +1,5 @@
-//! Work-precision of the solver on Dodge's half-ring problem (MATH.md section 5): Eq. 6 on
+//! Work-precision of the solver on Dodge's half-ring problem (`docs/MATH.md` section 5.2, and
+//! section 6.3 for the coupled form): Eq. 6 on
 //! `[0, pi]` as one sixth-order equation, and the coupled Eq. 5 as `m = (4, 2)`, each with six
 //! separated conditions, solved from the default start (adaptive mesh selection included).
 //!
@@ -70,7 +71,7 @@ fn reference() -> Case {
     }
 }
 
-/// Coefficients of Eq. 5a and Eq. 6 (MATH.md sections 2 and 3).
+/// Coefficients of Eq. 5a and Eq. 6 (`docs/MATH.md` sections 2 and 3).
 #[derive(Clone, Copy)]
 struct Coef {
     a1: f64,
@@ -174,7 +175,7 @@ fn term(at: Endpoint, comp: usize, d: usize) -> Vec<Term> {
     vec![Term::new(at, comp, d, 1.0)]
 }
 
-/// MATH.md section 5: `z'(0) = 0, z'''(0) = P*, z^V(0) = -A1 P*, z'(pi) = z'''(pi) = z^V(pi) = 0`.
+/// `docs/MATH.md` section 5.2: `z'(0) = 0, z'''(0) = P*, z^V(0) = -A1 P*, z'(pi) = z'''(pi) = z^V(pi) = 0`.
 fn sixth_problem(c: &Case) -> Problem<Sixth, LinearConditions> {
     let k = coef(c);
     let (a, b) = (Endpoint::start(0), Endpoint::end(0));

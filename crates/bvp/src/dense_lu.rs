@@ -3,6 +3,7 @@
 //! Each subinterval carries a `kn x kn` block (`k` collocation points, `n` equations), typically
 //! 3x3 to 14x14. At that size faer's general dense LU spends most of its time on dispatch and
 //! workspace setup; `benches/local_lu.rs` measures the two side by side, and this loop is what
+//! the solver uses (0.38 us against faer's 0.87 us at 6x6; equal at 12x12, crate README).
 
 /// A factored square matrix, row-major, with its row permutation.
 #[derive(Debug, Clone, Default)]

@@ -58,12 +58,25 @@ pub struct Diagnostics {
     pub intervals: usize,
     /// Subintervals per region.
     pub intervals_per_region: Vec<usize>,
-    /// The estimated error of the returned solution in units of the tolerance: the largest over
-    /// the controlled `u_i^(j)` and over eight points per subinterval of
-    /// `estimate / (atol + rtol |u_i^(j)|)`, where the estimate is twice the difference to the
-    /// solution on the previous (twice coarser) mesh divided by `2^p - 1`, `p` the order of
-    /// `u_i^(j)` (see the crate documentation). Below 1 means within tolerance; a solve returns
-    /// `Ok` only then (except [`solve_on_mesh`](crate::solve_on_mesh), which reports it).
+    /// The estimated error of the returned solution in units of the tolerance (1 = at the
+    /// tolerance). For each subinterval of the coarser mesh of the last comparison and each
+    /// controlled `u_i^(j)`:
+    /// `(2 max |u_fine - u_coarse| / (2^p - 1) + floor) / (atol + rtol s)`, where
+    /// - the maximum is over eight points of the subinterval (the midpoints `(2i + 1)/16`);
+    /// - `p` is the order assumed for `u_i^(j)`: the theoretical `min(k + m_i - j, 2k)` only
+    ///   when the previous pass, on a twice coarser nested mesh, observed it (the observed order
+    ///   if lower), `min(p, k)` otherwise; the factor 2 covers the pre-asymptotic regime;
+    /// - `floor` is the rounding floor (six times the response to the rounding probe, the
+    ///   largest over the mesh), added when the solution is accepted;
+    /// - `s` is a lower bound of `|u_i^(j)|` over the subinterval: the smallest sampled magnitude
+    ///   less half the largest step between neighbouring samples (0 where `u_i^(j)` changes
+    ///   sign), so that near a zero the tolerance is `atol`, as the contract
+    ///   `|error| <= atol + rtol |u|` at every point requires.
+    ///
+    /// The figure is the largest over subintervals and entries. Below 1 means within tolerance;
+    /// a solve returns `Ok` only then (except [`solve_on_mesh`](crate::solve_on_mesh), which
+    /// reports it). It is an estimate of the worst pointwise error over the tolerance there, so
+    /// a dense-grid error measured against `atol + rtol |u(x)|` is usually well below it.
     pub scaled_error_estimate: f64,
     /// Largest absolute error estimate, per component and derivative `j < m_i`.
     pub error_estimate: Vec<Vec<f64>>,

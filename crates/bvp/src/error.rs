@@ -39,19 +39,24 @@ pub enum Singularity {
 impl std::fmt::Display for Singularity {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Singularity::ZeroPivot { index } => {
-                write!(f, "a zero pivot at unknown or block {index}")
-            }
-            Singularity::NonFiniteSolve => {
-                write!(f, "solving with the factors overflowed (singular to working precision)")
-            }
+            Singularity::ZeroPivot { index } => write!(
+                f,
+                "elimination met a zero pivot at row {index}: the conditions do not determine a \
+                 unique solution, or the problem is singular"
+            ),
+            Singularity::NonFiniteSolve => write!(
+                f,
+                "solving with the factors overflowed: the system is singular to working precision"
+            ),
             Singularity::LooksSingular { coarse, fine } => write!(
                 f,
-                "the condition estimate grows from {coarse:.3e} to {fine:.3e} under mesh halving, like that of a singular problem"
+                "the condition estimate grows from {coarse:.3e} to {fine:.3e} under mesh \
+                 halving, as that of a singular problem does"
             ),
             Singularity::IllConditioned { condition_estimate } => write!(
                 f,
-                "condition estimate {condition_estimate:.3e} above the limit"
+                "the condition estimate {condition_estimate:.3e} is above the limit \
+                 max_condition_estimate"
             ),
         }
     }
@@ -93,6 +98,7 @@ pub enum BvpError {
     },
     /// The linearised collocation system is singular or too ill-conditioned to trust.
     #[error("singular collocation system on {intervals} subintervals: {kind}")]
+    // (`kind` formats through `Singularity`'s `Display`, in words, never its `Debug`.)
     SingularSystem {
         /// What was detected.
         kind: Singularity,
