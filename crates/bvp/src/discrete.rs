@@ -426,6 +426,17 @@ impl<'a> Discrete<'a> {
             report.last_correction = norm;
             if linear || norm <= target {
                 self.apply(&d, &dw, 1.0);
+                if linear {
+                    // One step of iterative refinement with the same factors: the residual of
+                    // the step, solved for a correction. Pivot growth in the bordered band LU
+                    // was seen to leave a residual of 7e-14 (against 6e-18 on neighbouring
+                    // meshes) and an off-mesh error 30 times the tolerance at 1e-11 on a
+                    // colloc-ring case of `tests/colloc_properties.rs`.
+                    self.refresh(prob)?;
+                    if let Ok((dbar, dwbar)) = self.correction() {
+                        self.apply(&dbar, &dwbar, 1.0);
+                    }
+                }
                 report.converged = true;
                 return Ok(report);
             }
