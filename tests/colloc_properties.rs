@@ -253,7 +253,7 @@ proptest! {
             (Method::CollocDodge, Geometry::TwoRegion, &dodge, DODGE_AGREEMENT),
             (Method::CollocRing, Geometry::HalfRing, &rings[1].2, RING_AGREEMENT),
         ] {
-            let s = collocation(&scaled, m, geometry);
+            let s = within_floor(&scaled, m, geometry)?;
             let lhs: Vec<f64> = t.iter().map(|&x| s.z(x) - zp).collect();
             let rhs: Vec<f64> = t.iter().map(|&x| -2.5 * (base.z(x) - zp)).collect();
             let err = lhs.iter().zip(&rhs).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
@@ -380,8 +380,8 @@ proptest! {
         let c = Coefficients::new(&at_fraction(alpha2, kbar, pstar, f));
         let closed = RingClosed::new(&c).expect("the closed form applies");
         let series = RingSeries::with_relative_tolerance(&c, 1e-15).expect("the series applies");
-        let two = collocation(&c, Method::CollocCoupled, Geometry::TwoRegion);
-        let half = collocation(&c, Method::CollocCoupled, Geometry::HalfRing);
+        let two = within_floor(&c, Method::CollocCoupled, Geometry::TwoRegion)?;
+        let half = within_floor(&c, Method::CollocCoupled, Geometry::HalfRing)?;
         let t = off_mesh_angles(&[&two, &half]);
         let tag = format!("alpha2 {alpha2:e} kbar {kbar:e} f {f:e} P* {pstar}");
         let (zc, zs, pc) = (z_of(&closed, &t), z_of(&series, &t), psi_of(&closed, &t));
@@ -400,8 +400,8 @@ proptest! {
     ) {
         let c = Coefficients::new(&Groups::new(alpha2, 0.0, kbar, pstar).unwrap());
         let series = RingSeries::with_relative_tolerance(&c, 1e-15).expect("the series applies at rest");
-        let two = collocation(&c, Method::CollocCoupled, Geometry::TwoRegion);
-        let half = collocation(&c, Method::CollocCoupled, Geometry::HalfRing);
+        let two = within_floor(&c, Method::CollocCoupled, Geometry::TwoRegion)?;
+        let half = within_floor(&c, Method::CollocCoupled, Geometry::HalfRing)?;
         let t = off_mesh_angles(&[&two, &half]);
         let (zs, ps) = (z_of(&series, &t), psi_of(&series, &t));
         check_ring(&two, &zs, &zs, &ps, &t, "at rest, two regions")?;
