@@ -7,7 +7,7 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use formulations::{CollocationOptions, Geometry};
 use ringstiff::methods::{Method, MethodOptions};
-use ringstiff::sweep::{cases, collect_sweep, solve_case, Grid, Inputs, RunSettings};
+use ringstiff::sweep::{cases, collect_sweep, solve_case_with, Grid, Inputs, RunSettings};
 use shell::{Load, Model, Ring, Speed};
 use std::hint::black_box;
 
@@ -40,12 +40,9 @@ fn throughput(c: &mut Criterion) {
         };
         group.bench_with_input(BenchmarkId::new("threads", threads), &threads, |b, _| {
             b.iter(|| {
-                let records = collect_sweep(
-                    &all,
-                    &settings,
-                    || (),
-                    |_, case| solve_case(Method::CollocRing, &options, case),
-                )
+                let records = collect_sweep(&all, &settings, bvp::Workspace::new, |ws, case| {
+                    solve_case_with(Method::CollocRing, &options, case, ws)
+                })
                 .unwrap();
                 black_box(records)
             })

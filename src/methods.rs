@@ -160,6 +160,19 @@ pub fn solve_method(
     c: &Coefficients,
     options: &MethodOptions,
 ) -> Result<Solved, MethodError> {
+    solve_method_with(method, c, options, &mut bvp::Workspace::new())
+}
+
+/// [`solve_method`] reusing a solver workspace for the collocation methods (one per thread).
+///
+/// # Errors
+/// As [`solve_method`].
+pub fn solve_method_with(
+    method: Method,
+    c: &Coefficients,
+    options: &MethodOptions,
+    workspace: &mut bvp::Workspace,
+) -> Result<Solved, MethodError> {
     Ok(match method {
         Method::Eq15 => Solved::Eq15(Eq15::new(c)?),
         Method::RingClosed => Solved::RingClosed(RingClosed::new(c)?),
@@ -172,11 +185,16 @@ pub fn solve_method(
             if c.pstar == 0.0 {
                 let unit = Coefficients { pstar: 1.0, ..*c };
                 Solved::ZeroLoad(Box::new(ZeroLoad {
-                    unit: formulations::solve(&unit, f, &options.collocation)?,
+                    unit: formulations::solve_with(&unit, f, &options.collocation, workspace)?,
                     coefficients: *c,
                 }))
             } else {
-                Solved::Collocation(Box::new(formulations::solve(c, f, &options.collocation)?))
+                Solved::Collocation(Box::new(formulations::solve_with(
+                    c,
+                    f,
+                    &options.collocation,
+                    workspace,
+                )?))
             }
         }
     })
@@ -404,6 +422,28 @@ pub fn run_method(
     options: &MethodOptions,
     repeats: u32,
 ) -> Result<(Solved, MethodResult), MethodError> {
+    run_method_with(
+        method,
+        groups,
+        thetas,
+        options,
+        repeats,
+        &mut bvp::Workspace::new(),
+    )
+}
+
+/// [`run_method`] reusing a solver workspace (one per thread).
+///
+/// # Errors
+/// As [`run_method`].
+pub fn run_method_with(
+    method: Method,
+    groups: &Groups,
+    thetas: &[f64],
+    options: &MethodOptions,
+    repeats: u32,
+    workspace: &mut bvp::Workspace,
+) -> Result<(Solved, MethodResult), MethodError> {
     check_angles(thetas)?;
     let c = Coefficients::new(groups);
     let repeats = repeats.max(1);
@@ -411,7 +451,7 @@ pub fn run_method(
     let mut last = None;
     for _ in 0..repeats {
         let start = Instant::now();
-        let solved = solve_method(method, &c, options)?;
+        let solved = solve_method_with(method, &c, options, workspace)?;
         let r = solved.response();
         for &t in thetas {
             std::hint::black_box((r.z(t), r.psi(t)));

@@ -51,7 +51,7 @@ pub use crate::warnings::Warning;
 pub use choice::{auto_method, MethodChoice};
 pub use shell::resonance_speeds;
 
-use crate::methods::{run_method, MethodError, MethodOptions, MethodResult};
+use crate::methods::{run_method_with, MethodError, MethodOptions, MethodResult};
 use serde::Serialize;
 use shell::units::{M_PER_IN, N_M_PER_LB_IN, N_PER_LBF};
 use shell::{Groups, Method, Model, ModelError, Regime};
@@ -107,9 +107,32 @@ pub fn analyse(
     options: &MethodOptions,
     repeats: u32,
 ) -> Result<Analysis, MethodError> {
+    analyse_with(
+        g,
+        choice,
+        thetas,
+        options,
+        repeats,
+        &mut bvp::Workspace::new(),
+    )
+}
+
+/// [`analyse`] reusing a solver workspace for the collocation methods (one per thread: the
+/// sweep's workers each hold one).
+///
+/// # Errors
+/// As [`analyse`].
+pub fn analyse_with(
+    g: &Groups,
+    choice: impl Into<MethodChoice>,
+    thetas: &[f64],
+    options: &MethodOptions,
+    repeats: u32,
+    workspace: &mut bvp::Workspace,
+) -> Result<Analysis, MethodError> {
     let choice = choice.into();
     let method = choice.resolve(g);
-    let (_, result) = run_method(method, g, thetas, options, repeats)?;
+    let (_, result) = run_method_with(method, g, thetas, options, repeats, workspace)?;
     let (compliance, zero_load_limit) = if g.pstar() != 0.0 {
         (result.load_point_deflection / g.pstar(), false)
     } else {
@@ -117,7 +140,7 @@ pub fn analyse(
             method,
             quantity: "the unit load",
         })?;
-        let (_, r) = run_method(method, &unit, &[], options, 1)?;
+        let (_, r) = run_method_with(method, &unit, &[], options, 1, workspace)?;
         (r.load_point_deflection, true)
     };
     let warnings = crate::warnings::check(g, result.load_point_deflection, compliance);

@@ -16,7 +16,7 @@ use crate::cli::error::CliError;
 use crate::cli::model_args::ModelArgs;
 use crate::methods::{Method, MethodOptions};
 use crate::sweep::{
-    cases, merge, solve_case, sweep_to_file, CaseError, Grid, Inputs, RunSettings, Shard,
+    cases, merge, solve_case_with, sweep_to_file, CaseError, Grid, Inputs, RunSettings, Shard,
     SweepError, SweepJob, SweepParameter,
 };
 use formulations::{CollocationOptions, Geometry};
@@ -162,14 +162,15 @@ pub fn run(a: &SweepArgs, out: &mut dyn Write) -> Result<(), CliError> {
         },
     };
     let (method, timing) = (a.method, a.timing);
-    let solve = |_: &mut (), case: &crate::sweep::Case| {
-        let mut record = solve_case(method, &options, case);
+    // One solver workspace per worker thread, reused for every case it runs.
+    let solve = |ws: &mut bvp::Workspace, case: &crate::sweep::Case| {
+        let mut record = solve_case_with(method, &options, case, ws);
         if !timing {
             record.solve_seconds = None;
         }
         record
     };
-    let s = sweep_to_file(&job, || (), solve).map_err(SweepCommandError::from)?;
+    let s = sweep_to_file(&job, bvp::Workspace::new, solve).map_err(SweepCommandError::from)?;
     writeln!(
         out,
         "sweep {} by {}: {} cases in shard {} ({} already in the output{}), {} solved ({} refused) \

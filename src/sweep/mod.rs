@@ -55,6 +55,6 @@ pub use merge::{merge, MergeSummary};
 pub use output::{format_of, read_output, ExistingLine, ExistingOutput, LineWriter};
 pub use parameter::{Inputs, SweepParameter};
 pub use record::{OutputFormat, Record, Status};
-pub use route_adapter::solve_case;
+pub use route_adapter::{solve_case, solve_case_with};
 pub use runner::{collect_sweep, run_sweep, sweep_to_file, RunSettings, SweepJob, SweepSummary};
 pub use shard::{Shard, ShardError};

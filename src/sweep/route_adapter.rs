@@ -6,7 +6,7 @@
 
 use super::case::Case;
 use super::record::Record;
-use crate::api::{analyse, Stiffness};
+use crate::api::{analyse_with, Stiffness};
 use crate::methods::{Method, MethodOptions};
 use formulations::nearest_resonance;
 use shell::Coefficients;
@@ -18,6 +18,17 @@ use std::time::Instant;
 /// mode and, for the collocation routes, the solver's diagnostics. A refused case gives a record
 /// with status `error` and the route's message.
 pub fn solve_case(method: Method, options: &MethodOptions, case: &Case) -> Record {
+    solve_case_with(method, options, case, &mut bvp::Workspace::new())
+}
+
+/// [`solve_case`] reusing a solver workspace: the per-thread state of a sweep
+/// ([`crate::sweep::run_sweep`]'s `init` makes one per worker).
+pub fn solve_case_with(
+    method: Method,
+    options: &MethodOptions,
+    case: &Case,
+    workspace: &mut bvp::Workspace,
+) -> Record {
     let mut record = Record::new(case, method.name());
     let start = Instant::now();
     let model = match case.inputs.model() {
@@ -28,7 +39,7 @@ pub fn solve_case(method: Method, options: &MethodOptions, case: &Case) -> Recor
         Ok(g) => g,
         Err(e) => return Record::failed(case, method.name(), &e.to_string()),
     };
-    let analysis = match analyse(&groups, method, &[], options, 1) {
+    let analysis = match analyse_with(&groups, method, &[], options, 1, workspace) {
         Ok(a) => a,
         Err(e) => {
             let mut r = Record::failed(case, method.name(), &e.to_string());

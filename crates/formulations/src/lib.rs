@@ -292,7 +292,23 @@ pub fn solve(
     formulation: Formulation,
     options: &CollocationOptions,
 ) -> Result<RingSolution, FormulationError> {
+    solve_with(c, formulation, options, &mut bvp::Workspace::new())
+}
+
+/// [`solve`] reusing the solver's buffers and basis tables in `workspace` (one per thread: a
+/// sweep holds one per worker, `ringstiff::sweep::solve_case_with`). The answer is the same as
+/// [`solve`]'s; only the allocations and table set-up of a fresh workspace are saved.
+///
+/// # Errors
+/// As [`solve`].
+pub fn solve_with(
+    c: &Coefficients,
+    formulation: Formulation,
+    options: &CollocationOptions,
+    workspace: &mut bvp::Workspace,
+) -> Result<RingSolution, FormulationError> {
     options.validate()?;
+    let start = bvp::Start::default();
     let method = formulation.method();
     let geometry = options.geometry;
     if formulation != Formulation::Coupled && c.regime() == Regime::Static {
@@ -316,7 +332,7 @@ pub fn solve(
             modes = Some(m);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
-            bvp::solve(&problem, &opts).map_err(fail)?
+            bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::DodgeClosure, _) => {
             return Err(FormulationError::UnsupportedGeometry {
@@ -329,24 +345,24 @@ pub fn solve(
             let bc = complete_ring::two_region_conditions(c, l);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
-            bvp::solve(&problem, &opts).map_err(fail)?
+            bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::CompleteRing, _) => {
             let bc = complete_ring::half_ring_conditions(c, l);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, half().map_err(fail)?).map_err(fail)?;
-            bvp::solve(&problem, &opts).map_err(fail)?
+            bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::Coupled, Geometry::TwoRegion) => {
             let bc = coupled::two_region_conditions(c);
             let problem =
                 Problem::new(Eq5::with_gauge(c), bc, two().map_err(fail)?).map_err(fail)?;
-            bvp::solve(&problem, &opts).map_err(fail)?
+            bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::Coupled, _) => {
             let bc = coupled::half_ring_conditions(c);
             let problem = Problem::new(Eq5::new(c), bc, half().map_err(fail)?).map_err(fail)?;
-            bvp::solve(&problem, &opts).map_err(fail)?
+            bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
     };
     RingSolution::new(*c, formulation, *options, l, solution, modes)
