@@ -41,6 +41,10 @@ pub(crate) struct BorderedBand {
     prow: Vec<f64>,
     pborder: Vec<f64>,
     colvals: Vec<f64>,
+    /// Largest magnitude in the factors (pivot rows, their border parts and the Schur
+    /// complement) over the largest of the equilibrated matrix (below 2): the growth factor of
+    /// the elimination, whose size decides whether a solve is refined.
+    growth: f64,
     /// Row equilibration: row `r` was multiplied by `row_scale[r]`, a power of two that brings
     /// its largest entry into `[1, 2)` (exact, and it makes partial pivoting and the condition
     /// estimate independent of how the equations are scaled).
@@ -194,6 +198,7 @@ impl BorderedBand {
         self.elim.clear();
         self.elim_ptr.push(0);
         let mut next = 0;
+        let mut big = 0.0f64;
         for j in 0..self.n_band {
             while next < self.nrows && self.start[self.order[next]] <= j {
                 self.active.push(self.order[next]);
@@ -226,6 +231,11 @@ impl BorderedBand {
             self.pborder.clear();
             self.pborder
                 .extend_from_slice(&self.border[p * nb..(p + 1) * nb]);
+            big = self
+                .prow
+                .iter()
+                .chain(&self.pborder)
+                .fold(big, |a, v| a.max(v.abs()));
             for a in 0..self.active.len() {
                 let r = self.active[a];
                 let v = self.colvals[a];
@@ -272,6 +282,8 @@ impl BorderedBand {
             self.schur_mat
                 .extend_from_slice(&self.border[r * nb..(r + 1) * nb]);
         }
+        big = self.schur_mat.iter().fold(big, |a, v| a.max(v.abs()));
+        self.growth = big / 2.0;
         if nb > 0 {
             self.schur
                 .factor(nb, &self.schur_mat)
@@ -280,6 +292,11 @@ impl BorderedBand {
                 })?;
         }
         Ok(())
+    }
+
+    /// The growth factor of the last factorization (see the field).
+    pub fn growth(&self) -> f64 {
+        self.growth
     }
 
     /// Solve `A x = b` in place: `b` is indexed by row on entry, by unknown on exit.

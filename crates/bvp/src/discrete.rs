@@ -91,6 +91,12 @@ pub(crate) struct Discrete<'a> {
     pub(crate) rhs: Vec<f64>,
 }
 
+/// Growth factor of the band LU above which the solve of a linear problem is refined once
+/// (the faer sparse LU reports none: always refined). Partial pivoting on the half ring keeps
+/// it below 2; the case that needed refinement had 1.6e8. Refining every solve cost 15-30% of
+/// the half-ring bench.
+const REFINE_GROWTH: f64 = 64.0;
+
 impl<'a> Discrete<'a> {
     /// Zero unknowns on `mesh`, parameters `p`.
     pub fn new(
@@ -426,12 +432,16 @@ impl<'a> Discrete<'a> {
             report.last_correction = norm;
             if linear || norm <= target {
                 self.apply(&d, &dw, 1.0);
-                if linear {
+                let growth = match self.solver {
+                    LinearSolver::Banded => self.band.growth(),
+                    LinearSolver::SparseLu => f64::INFINITY,
+                };
+                if linear && growth > REFINE_GROWTH {
                     // One step of iterative refinement with the same factors: the residual of
                     // the step, solved for a correction. Pivot growth in the bordered band LU
-                    // was seen to leave a residual of 7e-14 (against 6e-18 on neighbouring
-                    // meshes) and an off-mesh error 30 times the tolerance at 1e-11 on a
-                    // colloc-ring case of `tests/colloc_properties.rs`.
+                    // (1.6e8 in its border columns) was seen to leave a residual of 7e-14
+                    // (against 6e-18 on neighbouring meshes) and an off-mesh error 30 times the
+                    // tolerance at 1e-11 on a colloc-ring case of `tests/colloc_properties.rs`.
                     self.refresh(prob)?;
                     if let Ok((dbar, dwbar)) = self.correction() {
                         self.apply(&dbar, &dwbar, 1.0);
