@@ -111,7 +111,17 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
         Geometry::HalfRing,
     );
     for (route, geometry) in ring_collocation() {
-        let s = collocation(&c, route, geometry);
+        let f = Formulation::of(route).expect("a collocation method");
+        let s = match formulations::solve(&c, f, &options(geometry).collocation) {
+            Ok(s) => s,
+            // The coupled form's rounding floor near the resonance lies above 1e-11 (its answers
+            // there were measured 2e-11 to 4e-11 off the series): refused, with the floor.
+            Err(FormulationError::Solver {
+                source: bvp::BvpError::Unattainable { .. },
+                ..
+            }) if route == Method::CollocCoupled => continue,
+            Err(e) => panic!("{route:?} {geometry:?}: {e}"),
+        };
         let d = s.diagnostics();
         assert_eq!(d.nearest_mode, 6);
         assert!(d.relative_modal_stiffness.abs() < 1e-4);
@@ -123,7 +133,8 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
             s.solver_diagnostics().condition_estimate > far.solver_diagnostics().condition_estimate
         );
     }
-    // Closer still, the condition estimate grows with 1/D(6).
+    // Closer still, the condition estimate grows with 1/D(6) (at 1e-8 of the resonance the
+    // rounding floor is above 1e-8 relative: solved at 1e-6).
     let conds: Vec<f64> = [1e-4, 1e-6, 1e-8]
         .iter()
         .map(|d| {
@@ -132,7 +143,12 @@ fn near_a_modal_resonance_the_answer_carries_its_conditioning() {
                     .with_wbar2(resonance_wbar2() * (1.0 + d))
                     .unwrap(),
             );
-            let s = collocation(&c, Method::CollocRing, Geometry::HalfRing);
+            let o = CollocationOptions {
+                tol: 1e-6,
+                ..on(Geometry::HalfRing)
+            };
+            let s =
+                solve(&c, Formulation::CompleteRing, &o).unwrap_or_else(|e| panic!("{d:e}: {e}"));
             s.solver_diagnostics().condition_estimate
         })
         .collect();
@@ -274,8 +290,22 @@ fn near_and_at_rest_every_method_answers_or_refuses_cleanly() {
                 if wbar2 == 0.0 && m != Method::RingSeries && m != Method::CollocCoupled {
                     assert!(r.is_err(), "{m} {geometry:?} at rest");
                 }
+                // The coupled route answers at rest, except on a very thin ring on a very soft
+                // foundation, whose rounding floor lies above the tests' tolerance: there it
+                // refuses with the attainable accuracy.
                 if m == Method::CollocCoupled && wbar2 == 0.0 {
-                    assert!(r.is_ok(), "{m} {geometry:?} at rest: {r:?}");
+                    let floor_too_high = matches!(
+                        &r,
+                        Err(MethodError::Formulation(FormulationError::Solver {
+                            source: bvp::BvpError::Unattainable { .. },
+                            ..
+                        }))
+                    );
+                    let soft_thin = alpha2 < 1e-5;
+                    assert!(
+                        r.is_ok() || (soft_thin && floor_too_high),
+                        "{m} {geometry:?} at rest: {r:?}"
+                    );
                 }
             }
         }

@@ -41,6 +41,17 @@ pub(crate) struct BorderedBand {
     prow: Vec<f64>,
     pborder: Vec<f64>,
     colvals: Vec<f64>,
+    /// Largest magnitude in the factors (pivot rows, their border parts and the Schur
+    /// complement) over the largest of the equilibrated matrix (below 2): the growth factor of
+    /// the elimination, whose size decides whether a solve is refined.
+    growth: f64,
+    /// Row equilibration: row `r` was multiplied by `row_scale[r]`, a power of two that brings
+    /// its largest entry into `[1, 2)` (exact, and it makes partial pivoting and the condition
+    /// estimate independent of how the equations are scaled).
+    row_scale: Vec<f64>,
+    /// Column scaling used only by the condition estimate: the estimate is that of `S A D`,
+    /// independent of the units of the unknowns.
+    col_scale: Vec<f64>,
 }
 
 /// Elimination found no usable pivot at this column.
@@ -91,18 +102,37 @@ impl BorderedBand {
     }
 
     /// `||A||_1` of the rows as assembled.
-    fn column_norm1(&self) -> f64 {
-        let mut col = vec![0.0f64; self.unknowns()];
+    /// `||S A D||_1` of the row-equilibrated rows, after choosing the column scaling `D`
+    /// (powers of two bringing each column's largest entry into `[1, 2)`).
+    fn column_norm1(&mut self) -> f64 {
+        let n = self.unknowns();
+        let mut col = vec![0.0f64; n];
+        let mut big = vec![0.0f64; n];
         for r in 0..self.nrows {
             let s = self.start[r];
             for c in s..self.end[r] {
-                col[c] += self.band[r * self.w + c - s].abs();
+                let v = self.band[r * self.w + c - s].abs();
+                col[c] += v;
+                big[c] = big[c].max(v);
             }
             for b in 0..self.nb {
-                col[self.n_band + b] += self.border[r * self.nb + b].abs();
+                let v = self.border[r * self.nb + b].abs();
+                col[self.n_band + b] += v;
+                big[self.n_band + b] = big[self.n_band + b].max(v);
             }
         }
-        col.into_iter().fold(0.0, f64::max)
+        self.col_scale.clear();
+        self.col_scale.extend(big.iter().map(|&m| {
+            if m > 0.0 && m.is_finite() {
+                2f64.powi(-(m.log2().floor() as i32))
+            } else {
+                1.0
+            }
+        }));
+        col.iter()
+            .zip(&self.col_scale)
+            .map(|(c, d)| c * d)
+            .fold(0.0, f64::max)
     }
 
     fn value(&self, r: usize, col: usize) -> f64 {
@@ -125,12 +155,37 @@ impl BorderedBand {
         self.end[r] = self.end[r].max(new_start);
     }
 
-    /// LU factorization with partial pivoting.
+    /// Scales every row by a power of two so that its largest entry lies in `[1, 2)`.
+    fn equilibrate_rows(&mut self) {
+        let (w, nb) = (self.w, self.nb);
+        self.row_scale.clear();
+        for r in 0..self.nrows {
+            let band = &mut self.band[r * w..(r + 1) * w];
+            let border = &mut self.border[r * nb..(r + 1) * nb];
+            let big = band
+                .iter()
+                .chain(border.iter())
+                .fold(0.0f64, |a, v| a.max(v.abs()));
+            let scale = if big > 0.0 && big.is_finite() {
+                2f64.powi(-(big.log2().floor() as i32))
+            } else {
+                1.0
+            };
+            if scale != 1.0 {
+                band.iter_mut().for_each(|v| *v *= scale);
+                border.iter_mut().for_each(|v| *v *= scale);
+            }
+            self.row_scale.push(scale);
+        }
+    }
+
+    /// LU factorization with partial pivoting of the row-equilibrated system.
     pub fn factor(&mut self) -> Result<(), BandSingular> {
         if self.nrows != self.unknowns() {
             return Err(BandSingular { column: 0 });
         }
         let (w, nb) = (self.w, self.nb);
+        self.equilibrate_rows();
         self.norm1 = self.column_norm1();
         self.order.clear();
         self.order.extend(0..self.nrows);
@@ -143,6 +198,7 @@ impl BorderedBand {
         self.elim.clear();
         self.elim_ptr.push(0);
         let mut next = 0;
+        let mut big = 0.0f64;
         for j in 0..self.n_band {
             while next < self.nrows && self.start[self.order[next]] <= j {
                 self.active.push(self.order[next]);
@@ -175,6 +231,11 @@ impl BorderedBand {
             self.pborder.clear();
             self.pborder
                 .extend_from_slice(&self.border[p * nb..(p + 1) * nb]);
+            big = self
+                .prow
+                .iter()
+                .chain(&self.pborder)
+                .fold(big, |a, v| a.max(v.abs()));
             for a in 0..self.active.len() {
                 let r = self.active[a];
                 let v = self.colvals[a];
@@ -221,6 +282,8 @@ impl BorderedBand {
             self.schur_mat
                 .extend_from_slice(&self.border[r * nb..(r + 1) * nb]);
         }
+        big = self.schur_mat.iter().fold(big, |a, v| a.max(v.abs()));
+        self.growth = big / 2.0;
         if nb > 0 {
             self.schur
                 .factor(nb, &self.schur_mat)
@@ -231,8 +294,21 @@ impl BorderedBand {
         Ok(())
     }
 
+    /// The growth factor of the last factorization (see the field).
+    pub fn growth(&self) -> f64 {
+        self.growth
+    }
+
     /// Solve `A x = b` in place: `b` is indexed by row on entry, by unknown on exit.
     pub fn solve(&mut self, b: &mut [f64]) {
+        for (v, s) in b.iter_mut().zip(&self.row_scale) {
+            *v *= s;
+        }
+        self.solve_equilibrated(b);
+    }
+
+    /// Solve with the equilibrated system `S A`.
+    fn solve_equilibrated(&mut self, b: &mut [f64]) {
         let (w, nb, n_band) = (self.w, self.nb, self.n_band);
         for j in 0..n_band {
             let bp = b[self.pivot_row[j]];
@@ -271,7 +347,16 @@ impl BorderedBand {
     }
 
     /// Solve `A^T x = c` in place: `c` is indexed by unknown on entry, by row on exit.
+    #[cfg(test)]
     pub fn solve_transpose(&mut self, c: &mut [f64]) {
+        self.solve_transpose_equilibrated(c);
+        for (v, s) in c.iter_mut().zip(&self.row_scale) {
+            *v *= s;
+        }
+    }
+
+    /// Solve with the transpose of the equilibrated system `S A`.
+    fn solve_transpose_equilibrated(&mut self, c: &mut [f64]) {
         let (w, nb, n_band) = (self.w, self.nb, self.n_band);
         let mut u = vec![0.0; self.nrows];
         let mut cc = c.to_vec();
@@ -308,20 +393,31 @@ impl BorderedBand {
 }
 
 impl BorderedBand {
-    /// Hager–Higham estimate of the 1-norm condition number `||A||_1 ||A^-1||_1` from the
-    /// factors (Higham, *Accuracy and Stability of Numerical Algorithms*, Alg. 15.3); needs the
-    /// rows as assembled, so it is computed from a copy kept before factoring.
+    /// Hager–Higham estimate of the 1-norm condition number `||S A D||_1 ||(S A D)^-1||_1` of
+    /// the row- and column-equilibrated system from the factors (Higham, *Accuracy and Stability of Numerical
+    /// Algorithms*, Alg. 15.3); `||S A||_1` is taken before factoring.
     pub fn condition_estimate(&mut self) -> f64 {
         let (n, norm_a) = (self.unknowns(), self.norm1);
         let this = std::cell::RefCell::new(self);
         crate::condition::condition_1norm(
             n,
             norm_a,
+            // (S A D)^-1 = D^-1 (S A)^-1 and (S A D)^-T = (S A)^-T D^-1.
             |x| {
-                this.borrow_mut().solve(x);
+                let mut b = this.borrow_mut();
+                b.solve_equilibrated(x);
+                for (v, d) in x.iter_mut().zip(&b.col_scale) {
+                    *v /= d;
+                }
                 true
             },
-            |x| this.borrow_mut().solve_transpose(x),
+            |x| {
+                let mut b = this.borrow_mut();
+                for (v, d) in x.iter_mut().zip(&b.col_scale) {
+                    *v /= d;
+                }
+                b.solve_transpose_equilibrated(x)
+            },
         )
     }
 }

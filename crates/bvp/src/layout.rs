@@ -1,8 +1,7 @@
 //! Sizes and index maps shared by assembly, solution and error estimation, and the basis tables
 //! that depend only on `k` and the orders.
 
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::Arc;
 
 use crate::basis::{taylor, Basis};
 
@@ -18,12 +17,13 @@ pub(crate) struct Layout {
     pub mstar: usize,
     /// Unknown parameters.
     pub np: usize,
-    /// Basis tables for this `k` and the largest order, shared between solves.
+    /// Basis tables for this `k` and the largest order, shared between solves through a
+    /// [`Workspace`](crate::Workspace).
     pub t: Arc<Tables>,
 }
 
 /// The basis tabulated for one `k` up to one largest order; built once per `(k, max m)` and
-/// kept for the life of the process (a few kilobytes each).
+/// kept by the [`Workspace`](crate::Workspace) (a few kilobytes each).
 #[derive(Debug)]
 pub(crate) struct Tables {
     pub basis: Basis,
@@ -37,41 +37,48 @@ pub(crate) struct Tables {
     pub samples: Vec<PointTable>,
     /// `j_next[m * k + s] = J_(m+1)(1, s)`, `m <= max m`: integrals of the solution.
     pub j_next: Vec<f64>,
+    /// Chebyshev series of the basis pieces, for dense evaluation (built on first use).
+    cheb: std::sync::OnceLock<crate::dense::ChebTables>,
+    mmax: usize,
 }
 
-/// Tables by `(k, max order)`.
-type TableCache = HashMap<(usize, usize), Arc<Tables>>;
-
 impl Tables {
-    /// The shared tables for `k` points and orders up to `mmax`.
-    fn shared(k: usize, mmax: usize) -> Arc<Tables> {
-        static CACHE: OnceLock<Mutex<TableCache>> = OnceLock::new();
-        let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-        let mut map = match cache.lock() {
-            Ok(m) => m,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        map.entry((k, mmax))
-            .or_insert_with(|| Arc::new(Tables::new(k, mmax)))
-            .clone()
+    /// The Chebyshev tables of dense evaluation.
+    pub fn cheb(&self) -> &crate::dense::ChebTables {
+        self.cheb
+            .get_or_init(|| crate::dense::ChebTables::new(&self.basis, self.mmax))
     }
 
-    fn new(k: usize, mmax: usize) -> Tables {
-        let basis = Basis::gauss(k);
+    pub(crate) fn new(k: usize, mmax: usize) -> Tables {
+        let basis = Basis::gauss_for_order(k, mmax);
         let t = basis.points().to_vec();
+        // J_q(t, s) for every q <= max m + 1 at once: one pass of the quadrature per (t, s).
+        let all_q = |tp: f64, s: usize| -> Vec<f64> {
+            let mut unit = vec![0.0; k];
+            unit[s] = 1.0;
+            let mut out = vec![0.0; mmax + 2];
+            out[0] = basis.lagrange(tp, s);
+            basis.integrals_of_interpolant(&unit, tp, mmax + 1, &mut out[1..]);
+            out
+        };
+        let at_points: Vec<Vec<Vec<f64>>> = t
+            .iter()
+            .map(|&tr| (0..k).map(|s| all_q(tr, s)).collect())
+            .collect();
+        let at_one: Vec<Vec<f64>> = (0..k).map(|s| all_q(1.0, s)).collect();
         let jt = (0..=mmax)
             .map(|q| {
                 let mut v = vec![0.0; k * k];
                 for r in 0..k {
                     for s in 0..k {
-                        v[r * k + s] = basis.integral(q, t[r], s);
+                        v[r * k + s] = at_points[r][s][q];
                     }
                 }
                 v
             })
             .collect();
         let j1 = (0..=mmax)
-            .map(|q| (0..k).map(|s| basis.integral(q, 1.0, s)).collect())
+            .map(|q| (0..k).map(|s| at_one[s][q]).collect())
             .collect();
         let tt = t
             .iter()
@@ -79,20 +86,25 @@ impl Tables {
             .collect();
         let samples = SAMPLE_POINTS
             .iter()
-            .map(|&ts| PointTable {
-                t: ts,
-                taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
-                j: (0..=mmax)
-                    .flat_map(|q| (0..k).map(move |s| (q, s)))
-                    .map(|(q, s)| basis.integral(q, ts, s))
-                    .collect(),
+            .map(|&ts| {
+                let per_s: Vec<Vec<f64>> = (0..k).map(|s| all_q(ts, s)).collect();
+                PointTable {
+                    t: ts,
+                    taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
+                    j: (0..=mmax)
+                        .flat_map(|q| (0..k).map(move |s| (q, s)))
+                        .map(|(q, s)| per_s[s][q])
+                        .collect(),
+                }
             })
             .collect();
         let j_next = (0..=mmax)
             .flat_map(|m| (0..k).map(move |s| (m, s)))
-            .map(|(m, s)| basis.integral(m + 1, 1.0, s))
+            .map(|(m, s)| at_one[s][m + 1])
             .collect();
         Tables {
+            cheb: std::sync::OnceLock::new(),
+            mmax,
             j_next,
             basis,
             jt,
@@ -133,8 +145,9 @@ pub(crate) const SAMPLE_POINTS: [f64; 15] = [
 ];
 
 impl Layout {
-    pub fn new(orders: &[usize], np: usize, k: usize) -> Self {
-        let mmax = *orders.iter().max().unwrap_or(&1);
+    /// The layout of `orders` with `np` parameters on the tables `t` (of the problem's `k`
+    /// and largest order).
+    pub fn new(orders: &[usize], np: usize, t: Arc<Tables>) -> Self {
         let mut offsets = Vec::with_capacity(orders.len());
         let mut acc = 0;
         for &m in orders {
@@ -147,7 +160,7 @@ impl Layout {
             n: orders.len(),
             mstar: acc,
             np,
-            t: Tables::shared(k, mmax),
+            t,
         }
     }
 
@@ -215,6 +228,7 @@ impl Layout {
 
     /// Integral of `u_i` from the left end of a subinterval of length `h` to `t` in `[0, 1]`
     /// of it: `h [sum_p z_p h^p t^(p+1) / (p+1)! + h^m sum_s w_s J_(m+1)(t, s)]`.
+    #[cfg(test)]
     pub fn partial_integral(&self, t: f64, h: f64, z: &[f64], w: &[f64], i: usize) -> f64 {
         let m = self.orders[i];
         let off = self.offsets[i];

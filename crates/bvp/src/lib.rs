@@ -20,16 +20,38 @@
 //! system in the mesh states, bordered by the parameters and by copies of the end values that
 //! non-separated conditions need; it is factored by band LU with partial pivoting (default,
 //! [`LinearSolver::Banded`]) or by faer's sparse LU ([`LinearSolver::SparseLu`], whose symbolic
-//! analysis is reused across Newton steps on a mesh). Newton is damped with Deuflhard's affine-invariant
-//! monotonicity test; a problem declared linear is solved in one step. The error is estimated by
-//! mesh halving, per component and derivative (or only those in [`SolverOptions::controlled`]), and
-//! the mesh is chosen by equidistributing it.
+//! analysis is reused across Newton steps on a mesh). The band system is row-equilibrated (powers
+//! of two) before factoring. Newton is damped with Deuflhard's affine-invariant monotonicity
+//! test; when it fails on a mesh, the mesh is halved and Newton restarted
+//! ([`SolverOptions::newton_refinements`]); a problem declared linear is solved in one step.
+//!
+//! The error is estimated by mesh halving, per component and derivative (or only those in
+//! [`SolverOptions::controlled`]): the theoretical order `min(k + m_i - j, 2k)` is used only once
+//! a previous pass on the twice coarser mesh confirms it (otherwise the stage order `k`, or the
+//! observed order if lower). A rounding probe (the response of the solution to an `eps`-sized
+//! perturbation of every equation, solved with the factors) adds a rounding floor to the
+//! estimate; a tolerance below it is refused with [`BvpError::Unattainable`]. Each pass either
+//! solves an equidistributed new mesh or halves the finer mesh again (reusing its solution,
+//! whichever is cheaper); selection that stops converging falls back to uniform halving.
+//! Continuation over a parameter is [`continuation`]. A [`Workspace`] keeps buffers and basis
+//! tables between solves (one per thread).
 //!
 //! ## Main types
-//! - [`OdeSystem`] (or [`FnSystem`] for closures): orders, `f`, optional Jacobian.
-//! - [`Conditions`]: [`LinearConditions`] as sparse rows, or any residual ([`FnConditions`]).
+//! - [`OdeSystem`] (or [`FnSystem`] for closures, told the region with
+//!   [`FnSystem::with_regions`], with an analytic Jacobian by [`FnSystem::with_jacobian`]):
+//!   orders, `f`, optional Jacobian.
+//! - [`Conditions`]: [`LinearConditions`] as sparse rows (with helpers for the common cases:
+//!   [`dirichlet`](LinearConditions::dirichlet), [`derivative`](LinearConditions::derivative),
+//!   [`robin`](LinearConditions::robin), [`periodic`](LinearConditions::periodic),
+//!   [`jump`](LinearConditions::jump), [`continuous`](LinearConditions::continuous)), or any
+//!   residual ([`FnConditions`]).
 //! - [`Domain`] with interfaces, [`Problem`], [`SolverOptions`], [`Start`] for warm starts.
-//! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; [`Diagnostics`].
+//! - [`Solution`]: evaluate anywhere with derivatives up to `m_i`; the nodes and states in bulk
+//!   ([`nodes`](Solution::nodes), [`states`](Solution::states), [`states_at`](Solution::states_at)
+//!   as faer matrices, like scipy's `sol.x`, `sol.y`, `sol.sol(x)`; as nalgebra's `DVector` and
+//!   `DMatrix` with the optional feature `nalgebra`); [`Diagnostics`].
+//! - [`solve`], [`solve_from`], [`solve_with`] (explicit [`Workspace`]), [`solve_on_mesh`],
+//!   [`continuation`].
 //! - [`BvpError`]: every failure, typed, carrying its values.
 //!
 //! ## Example: a fourth-order beam
@@ -57,7 +79,9 @@
 //! ## Limitations
 //! - Conditions act at region ends only (interior points are interfaces: add a breakpoint).
 //! - Singular problems (e.g. a coefficient blowing up at an end) are not treated specially.
-//! - `k <= 7`; tolerances below about `1e-14` relative are refused.
+//! - `k <= 7`; any orders `m_i >= 1` (the basis quadrature has `max(8, ceil((k + max m + 1) / 2))`
+//!   nodes, exact for every repeated integral used); tolerances below about `1e-14` relative, or
+//!   below the rounding floor of the problem, are refused.
 //!
 //! ## References
 //! - U. Ascher, J. Christiansen, R. D. Russell, *A collocation solver for mixed order systems of
@@ -73,16 +97,23 @@
 // Index loops mirror the formulas of the collocation equations (rows, columns, derivatives).
 #![allow(clippy::needless_range_loop)]
 
+mod adaptive;
 mod assembly;
 mod banded;
 mod basis;
+mod checks;
 mod condition;
 mod conditions;
+mod continuation;
+mod converge;
+mod dense;
 mod dense_lu;
 mod diagnostics;
 mod discrete;
 mod error;
 mod estimate;
+mod finish;
+mod fixed;
 mod jacobian;
 mod layout;
 mod local;
@@ -92,14 +123,26 @@ mod problem;
 mod solution;
 mod solver;
 mod sparse;
+mod workspace;
 
-pub use basis::Basis;
-pub use conditions::{Conditions, EndValues, Endpoint, FnConditions, LinearConditions, Side, Term};
-pub use dense_lu::{SmallLu, ZeroPivot};
-pub use diagnostics::Diagnostics;
+pub use conditions::{
+    Conditions, EndValues, Endpoint, FnConditions, LinearConditions, NoConditionsJacobian, Side,
+    Term,
+};
+pub use continuation::{continuation, continuation_with};
+pub use diagnostics::{Diagnostics, NewtonAttempt};
 pub use error::{BvpError, Singularity};
 pub use mesh::Mesh;
 pub use options::{LinearSolver, SolverOptions};
-pub use problem::{Domain, FnSystem, OdeSystem, Problem};
+pub use problem::{Domain, FnSystem, NoJacobian, OdeSystem, Problem};
 pub use solution::Solution;
-pub use solver::{solve, solve_from, solve_on_mesh, Start, StateGuess};
+pub use solver::{
+    solve, solve_from, solve_on_mesh, solve_on_mesh_with, solve_with, Start, StateGuess,
+};
+pub use workspace::Workspace;
+
+/// The small dense LU of the local condensation, exposed only for the crate's benchmarks.
+#[doc(hidden)]
+pub mod bench_internals {
+    pub use crate::dense_lu::SmallLu;
+}

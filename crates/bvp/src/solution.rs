@@ -6,12 +6,14 @@ use crate::error::BvpError;
 use crate::layout::Layout;
 use crate::mesh::Mesh;
 
+mod bulk;
+
 /// A converged collocation solution on its final mesh.
 ///
 /// Between mesh points each component is the collocation polynomial of degree `k + m_i - 1`;
 /// the state `(u_i, ..., u_i^(m_i - 1))` is continuous within a region. At an interface use
 /// [`value_in_region`](Self::value_in_region) to pick a side.
-#[derive(Debug, Clone)]
+#[derive(Clone)]
 pub struct Solution {
     lay: Layout,
     mesh: Mesh,
@@ -21,11 +23,69 @@ pub struct Solution {
     w: Vec<f64>,
     p: Vec<f64>,
     diagnostics: Diagnostics,
+    /// The coarser mesh of the error estimate, where a warm start from this solution begins.
+    compared: Option<Mesh>,
+    /// `cumulative[q * n + i]`: integral of `u_i` from the start of subinterval `q`'s region to
+    /// the left end of `q` (exact), so that an integral costs one subinterval's work.
+    cumulative: Vec<f64>,
+    /// Chebyshev series per subinterval ([`crate::dense`]), built on the first evaluation.
+    series: std::sync::OnceLock<Vec<f64>>,
+}
+
+impl std::fmt::Debug for Solution {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Solution")
+            .field("orders", &self.lay.orders)
+            .field("k", &self.lay.k())
+            .field("intervals", &self.mesh.intervals())
+            .field("parameters", &self.p)
+            .field("diagnostics", &self.diagnostics)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Two solutions are equal when they are the same piecewise polynomial: same orders, mesh,
+/// unknowns and parameters (diagnostics are not compared).
+impl PartialEq for Solution {
+    fn eq(&self, other: &Self) -> bool {
+        self.lay.orders == other.lay.orders
+            && self.lay.k() == other.lay.k()
+            && self.mesh == other.mesh
+            && self.z == other.z
+            && self.w == other.w
+            && self.p == other.p
+    }
 }
 
 impl Solution {
-    pub(crate) fn from_discrete(d: &Discrete<'_>, diagnostics: Diagnostics) -> Self {
+    pub(crate) fn from_discrete(
+        d: &Discrete<'_>,
+        diagnostics: Diagnostics,
+        compared: Option<Mesh>,
+    ) -> Self {
+        let lay = d.lay;
+        let (n, mstar, kn) = (lay.n, lay.mstar, lay.local());
+        let mut cumulative = vec![0.0; d.intervals.len() * n];
+        for i in 0..n {
+            let mut acc = 0.0;
+            let mut region = usize::MAX;
+            for (q, iv) in d.intervals.iter().enumerate() {
+                if iv.region != region {
+                    region = iv.region;
+                    acc = 0.0;
+                }
+                cumulative[q * n + i] = acc;
+                acc += lay.integral_over(
+                    iv.h,
+                    &d.z[iv.state..iv.state + mstar],
+                    &d.w[q * kn..(q + 1) * kn],
+                    i,
+                );
+            }
+        }
         Self {
+            series: std::sync::OnceLock::new(),
+            cumulative,
             lay: d.lay.clone(),
             mesh: d.mesh.clone(),
             intervals: d
@@ -37,7 +97,51 @@ impl Solution {
             w: d.w.clone(),
             p: d.p.clone(),
             diagnostics,
+            compared,
         }
+    }
+
+    /// Every subinterval's Chebyshev series, built once.
+    fn series(&self) -> &[f64] {
+        self.series.get_or_init(|| {
+            let mstar = self.lay.mstar;
+            let kn = self.lay.local();
+            let mut out = Vec::with_capacity(self.intervals.len() * self.series_stride());
+            for (q, &(_, _, h, state)) in self.intervals.iter().enumerate() {
+                crate::dense::interval_series(
+                    &self.lay,
+                    h,
+                    &self.z[state..state + mstar],
+                    &self.w[q * kn..(q + 1) * kn],
+                    &mut out,
+                );
+            }
+            out
+        })
+    }
+
+    fn series_stride(&self) -> usize {
+        let len = self.lay.t.cheb().len;
+        self.lay.orders.iter().map(|m| (m + 2) * len).sum()
+    }
+
+    /// Series `slot` (0: integral from the left end, `1 + j`: derivative `j`) of `component`
+    /// on subinterval `q`.
+    fn piece(&self, q: usize, component: usize, slot: usize) -> &[f64] {
+        let len = self.lay.t.cheb().len;
+        let before: usize = self.lay.orders[..component]
+            .iter()
+            .map(|m| (m + 2) * len)
+            .sum();
+        let base = q * self.series_stride() + before + slot * len;
+        &self.series()[base..base + len]
+    }
+
+    /// The mesh a warm start from this solution begins on: the coarser mesh of its error
+    /// estimate (so that a chain of warm starts keeps its mesh instead of doubling it), or the
+    /// solution's own mesh.
+    pub(crate) fn start_mesh(&self) -> &Mesh {
+        self.compared.as_ref().unwrap_or(&self.mesh)
     }
 
     /// The unknown parameters (empty if none).
@@ -122,11 +226,10 @@ impl Solution {
             });
         }
         let (q, t) = self.locate(region, x)?;
-        let (_, _, h, state) = self.intervals[q];
-        let kn = self.lay.local();
-        let z = &self.z[state..state + self.lay.mstar];
-        let w = &self.w[q * kn..(q + 1) * kn];
-        Ok(self.lay.derivative_at(t, h, z, w, component, derivative))
+        Ok(crate::dense::clenshaw(
+            self.piece(q, component, 1 + derivative),
+            t,
+        ))
     }
 
     /// `u_component^(derivative)(x)`; at an interface, the right-hand limit.
@@ -252,28 +355,8 @@ impl Solution {
             });
         }
         let (q, t) = self.locate(region, x)?;
-        let kn = self.lay.local();
-        let mstar = self.lay.mstar;
-        let mut acc = 0.0;
-        for (p, &(r, _, h, state)) in self.intervals.iter().enumerate().take(q) {
-            if r == region {
-                acc += self.lay.integral_over(
-                    h,
-                    &self.z[state..state + mstar],
-                    &self.w[p * kn..(p + 1) * kn],
-                    component,
-                );
-            }
-        }
-        let (_, _, h, state) = self.intervals[q];
-        acc += self.lay.partial_integral(
-            t,
-            h,
-            &self.z[state..state + mstar],
-            &self.w[q * kn..(q + 1) * kn],
-            component,
-        );
-        Ok(acc)
+        Ok(self.cumulative[q * self.lay.n + component]
+            + crate::dense::clenshaw(self.piece(q, component, 0), t))
     }
 
     /// Internal: the pieces needed to warm-start another solve.
