@@ -191,8 +191,17 @@ fn the_numbers_are_the_methods_numbers() {
                 let want = deflection_in(method, s.rpm, p.load_lb);
                 // Relative to the deflection at 1 lb (at zero load both are rounding noise).
                 let scale = want.abs().max(1e-2);
+                // The study forms its groups by its own arithmetic (`wbar^2` per rpm^2), so its
+                // inputs differ from `Model::groups`' in the last bits. The closed forms follow
+                // that to rounding; an adaptive collocation solve may take another mesh, so
+                // its answer is only pinned to its tolerance (twice: both solves' errors).
+                let allowed = if method.is_collocation() {
+                    2.0 * formulations::CollocationOptions::DEFAULT.tol
+                } else {
+                    1e-12
+                };
                 assert!(
-                    (p.deflection_in - want).abs() <= 1e-12 * scale,
+                    (p.deflection_in - want).abs() <= allowed * scale,
                     "{method} at {} rpm, {} lb: {} vs {want}",
                     s.rpm,
                     p.load_lb,
