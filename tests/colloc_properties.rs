@@ -169,20 +169,13 @@ fn measure_decomposition_constant() {
 /// `explore_failures` found `colloc-ring` and `colloc-dodge` off by up to 1.6e-7 (at solver
 /// tolerance 1e-11) for speeds below `2.5e-3` of critical, mostly on stiff foundations
 /// (`kbar/alpha^2 > 1e3`) but also at `kbar/alpha^2 ~ 10-160` below `1e-5` of critical. Re-widen
-/// to [`fraction`] once the solver's error control covers it. The coupled formulation keeps the
+/// to [`fraction`] once the solver's error control covers it. (Re-widened after the solver's
+/// contract fixes, the Eq. 6 forms no longer answer wrongly there: `colloc-dodge` near rest
+/// stops with a typed mesh-limit refusal at tolerance 1e-11 instead, its mesh selection not
+/// converging; still narrowed until that is solved.) The coupled formulation keeps the
 /// whole range down to rest ([`coupled_near_rest`]).
 fn eq6_fraction() -> impl Strategy<Value = f64> {
     prop_oneof![1e-2f64..0.95, (-2.0f64..-1.0).prop_map(|l| 10f64.powf(l))]
-}
-
-/// `true` where the coupled formulation meets its tolerance contract.
-///
-/// NARROWED for the known solver issue on `colloc-coupled` (thin ring, soft foundation: the
-/// solver returns `Ok` with an error of 1e-10 to 5e-10 at tolerance 1e-11, at every speed):
-/// `explore_failures` found it for `alpha^2 < 1.3e-5` with `kbar/alpha^2 < 120`; this excludes
-/// `alpha^2 < 2e-5` with `kbar/alpha^2 < 200`. Re-widen after the solver fix.
-fn coupled_meets_contract(alpha2: f64, kbar: f64) -> bool {
-    !(alpha2 < 2e-5 && kbar / alpha2 < 200.0)
 }
 
 /// `min_{n <= 256} |D(n)| / A2`: the relative distance to the nearest modal resonance.
@@ -374,7 +367,7 @@ proptest! {
     /// The coupled formulation from rest to 0.95 of critical (property 2, 3).
     #[test]
     fn coupled_near_rest_to_critical(
-        (alpha2, kbar, pstar) in ring().prop_filter("known colloc-coupled solver issue", |(a, k, _)| coupled_meets_contract(*a, *k)),
+        (alpha2, kbar, pstar) in ring(),
         f in fraction(),
     ) {
         let c = Coefficients::new(&at_fraction(alpha2, kbar, pstar, f));
@@ -396,7 +389,7 @@ proptest! {
     /// At exact rest only the coupled formulation and the series apply; they agree.
     #[test]
     fn coupled_at_rest(
-        (alpha2, kbar, pstar) in ring().prop_filter("known colloc-coupled solver issue", |(a, k, _)| coupled_meets_contract(*a, *k)),
+        (alpha2, kbar, pstar) in ring(),
     ) {
         let c = Coefficients::new(&Groups::new(alpha2, 0.0, kbar, pstar).unwrap());
         let series = RingSeries::with_relative_tolerance(&c, 1e-15).expect("the series applies at rest");
@@ -436,9 +429,6 @@ proptest! {
         prop_assert!(refused, "the Dodge closure must refuse past the critical speed");
         let mut solutions = Vec::new();
         for (m, geometry) in ring_collocation() {
-            if m == Method::CollocCoupled && !coupled_meets_contract(alpha2, kbar) {
-                continue; // The known colloc-coupled solver issue (coupled_meets_contract).
-            }
             solutions.push((m, geometry, within_floor(&c, m, geometry)?));
         }
         let refs: Vec<_> = solutions.iter().map(|(_, _, s)| s).collect();
@@ -450,7 +440,9 @@ proptest! {
     }
 }
 
-/// A measurement behind the two narrowed regions ([`eq6_fraction`], [`coupled_meets_contract`]):
+/// A measurement behind the narrowed region ([`eq6_fraction`]; the coupled formulation's
+/// former exclusion of thin rings on soft foundations was lifted once the solver refused what it
+/// could not attain):
 /// 300 cases of the full ranges, each collocation method against its closed form on the dense
 /// angles, printing every case that misses its agreement. Run with
 /// `cargo test --release --test colloc_properties explore_failures -- --ignored --nocapture`.
