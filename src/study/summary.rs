@@ -64,8 +64,14 @@ pub fn text(r: &StudyResults) -> String {
          k = {} lb/in^3; load {} lb\n\
          first critical speed {:.2} rpm\n\n\
          load-point deflection a0 (z(0) - z_p) per lb, and dynamic stiffness (docs/MATH.md section 8)\n",
-        ip.radius_in, ip.thickness_in, ip.width_in, ip.modulus_psi, ip.density_lb_s2_in4,
-        ip.foundation_lb_in3, r.model.load_lb, r.model.critical_rpm
+        ip.radius_in,
+        ip.thickness_in,
+        shell::units::show(ip.width_in),
+        ip.modulus_psi,
+        ip.density_lb_s2_in4,
+        shell::units::show(ip.foundation_lb_in3),
+        shell::units::show(r.model.load_lb),
+        r.model.critical_rpm
     ));
     o.push_str(&deflection_table(r).render());
     o.push_str(
