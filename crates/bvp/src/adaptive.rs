@@ -81,11 +81,7 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
     if setup.mesh.intervals() > opts.max_intervals {
         return Err(best.mesh_limit(opts.max_intervals));
     }
-    let source = match (start.previous, start.guess) {
-        (Some(prev), _) => Source::Solution(prev),
-        (None, Some(g)) => Source::Guess(g),
-        (None, None) => Source::Zero,
-    };
+    let source = Source::of(start);
     let mut log = NewtonLog::default();
     let mut coarse = converge(
         setup,

@@ -11,7 +11,7 @@ use crate::error::BvpError;
 use crate::mesh::Mesh;
 use crate::problem::OdeSystem;
 use crate::solution::Solution;
-use crate::solver::{Setup, StateGuess};
+use crate::solver::{Setup, Start, StateGuess};
 use crate::workspace::Workspace;
 
 /// Where the first iterate on a mesh comes from.
@@ -25,6 +25,17 @@ pub(crate) enum Source<'a, 'l> {
     Solution(&'a Solution),
     /// The solution on another mesh of this solve.
     Discrete(&'a Discrete<'l>),
+}
+
+impl<'a> Source<'a, '_> {
+    /// Where a solve starts from: the previous solution if given, else the guess, else zero.
+    pub(crate) fn of(start: &Start<'a>) -> Self {
+        match (start.previous, start.guess) {
+            (Some(prev), _) => Source::Solution(prev),
+            (None, Some(g)) => Source::Guess(g),
+            (None, None) => Source::Zero,
+        }
+    }
 }
 
 /// Newton's record over a solve: iterations and the failed runs.

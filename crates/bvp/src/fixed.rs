@@ -21,11 +21,7 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
 ) -> Result<Solution, BvpError> {
     let clock = Instant::now();
     let opts = setup.options;
-    let source = match (start.previous, start.guess) {
-        (Some(prev), _) => Source::Solution(prev),
-        (None, Some(g)) => Source::Guess(g),
-        (None, None) => Source::Zero,
-    };
+    let source = Source::of(start);
     let mut log = NewtonLog::default();
     let mut coarse = converge(
         setup,
