@@ -63,7 +63,11 @@ pub fn solve_case_with(
     let kinds: Vec<&str> = analysis.warnings.iter().map(|w| w.kind()).collect();
     record.warnings = (!kinds.is_empty()).then(|| kinds.join(";"));
     record.closure_gap_in = Some(a0_in * result.closure_gap);
-    record.critical_rpm = model.critical_speed().ok().map(|s| s.rpm());
+    // From the groups already built (the critical speed is found once per case).
+    record.critical_rpm = groups
+        .critical_wbar2()
+        .ok()
+        .map(|w| model.ring.speed_for_wbar2(w).rpm());
     record.nearest_mode = Some(mode);
     record.relative_modal_stiffness = Some(relative);
     if let Some(d) = &result.diagnostics.collocation {

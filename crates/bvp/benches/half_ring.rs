@@ -115,6 +115,9 @@ impl OdeSystem for Sixth {
     fn is_linear(&self) -> bool {
         true
     }
+    fn has_constant_coefficients(&self) -> bool {
+        true
+    }
     fn rhs(&self, _x: f64, _r: usize, z: &[f64], _p: &[f64], f: &mut [f64]) {
         let c = &self.0;
         f[0] = -c.h1 * z[4] - c.h2 * z[2] + c.h3 * z[0] - c.h4;
@@ -145,6 +148,9 @@ impl OdeSystem for Coupled {
         &[4, 2]
     }
     fn is_linear(&self) -> bool {
+        true
+    }
+    fn has_constant_coefficients(&self) -> bool {
         true
     }
     fn rhs(&self, _x: f64, _r: usize, z: &[f64], _p: &[f64], f: &mut [f64]) {

@@ -99,7 +99,7 @@ fn main() -> Result<(), BvpError> {
             d[4] = -h1;
         },
     )
-    .linear();
+    .constant_coefficients();
     let sixth_bc = LinearConditions::new()
         .derivative(a, 0, 1, 0.0)
         .derivative(a, 0, 3, p)
@@ -125,7 +125,7 @@ fn main() -> Result<(), BvpError> {
             d[6 + 1] = a3 / a5;
         },
     )
-    .linear();
+    .constant_coefficients();
     let coupled_bc = LinearConditions::new()
         .derivative(a, 0, 1, 0.0)
         .derivative(a, 0, 3, p)
@@ -134,7 +134,7 @@ fn main() -> Result<(), BvpError> {
         .derivative(b, 0, 3, 0.0)
         .dirichlet(b, 1, 0.0);
     let coupled = Problem::new(coupled, coupled_bc, domain)?;
-    for k in 3..=7 {
+    for k in 6..=7 {
         for tol in [1e-6, 1e-8, 1e-10] {
             let opts = options(k, tol, p);
             for (form, sol) in [
@@ -143,9 +143,10 @@ fn main() -> Result<(), BvpError> {
             ] {
                 match sol {
                     Ok(s) => println!(
-                        "dense-error {form} k={k} tol={tol:e} intervals={} max_error={:.2e}",
+                        "dense-error {form} k={k} tol={tol:e} intervals={} max_error={:.2e} {}",
                         s.diagnostics().intervals,
-                        max_error(&s, &c)
+                        max_error(&s, &c),
+                        s.diagnostics()
                     ),
                     Err(e) => println!("dense-error {form} k={k} tol={tol:e} refused: {e}"),
                 }

@@ -24,6 +24,14 @@ pub struct ZeroPivot {
 }
 
 impl SmallLu {
+    /// Overwrites this factorization with `other`'s, reusing the buffers.
+    pub fn copy_from(&mut self, other: &SmallLu) {
+        self.n = other.n;
+        self.lu.clone_from(&other.lu);
+        self.perm.clone_from(&other.perm);
+        self.swaps.clone_from(&other.swaps);
+    }
+
     /// Factor the row-major `n x n` matrix `a` in place of the previous factorization.
     pub fn factor(&mut self, n: usize, a: &[f64]) -> Result<(), ZeroPivot> {
         self.n = n;

@@ -78,6 +78,10 @@ pub(crate) struct Discrete<'a> {
     pub w: Vec<f64>,
     pub p: Vec<f64>,
     pub(crate) blocks: Vec<LocalBlock>,
+    /// Blocks of the spare beyond this mesh's subintervals, kept (with their buffers) for the
+    /// spare: dropping them made every solve return its largest buffers to the allocator and
+    /// fault fresh pages in again (45% of the half-ring bench's time in the kernel).
+    parked: Vec<LocalBlock>,
     scratch: Scratch,
     pub(crate) solver: LinearSolver,
     pub(crate) band: BorderedBand,
@@ -131,7 +135,12 @@ impl<'a> Discrete<'a> {
             mut z,
             mut w,
         } = spare;
-        blocks.resize_with(nint, LocalBlock::default);
+        let parked = if blocks.len() > nint {
+            blocks.split_off(nint)
+        } else {
+            blocks.resize_with(nint, LocalBlock::default);
+            Vec::new()
+        };
         z.clear();
         z.resize(state, 0.0);
         w.clear();
@@ -145,6 +154,7 @@ impl<'a> Discrete<'a> {
             w,
             p,
             blocks,
+            parked,
             scratch,
             solver,
             band,
@@ -172,7 +182,8 @@ impl<'a> Discrete<'a> {
     }
 
     /// Give back the buffers for reuse.
-    pub fn into_spare(self) -> Spare {
+    pub fn into_spare(mut self) -> Spare {
+        self.blocks.append(&mut self.parked);
         Spare {
             blocks: self.blocks,
             band: self.band,
@@ -211,6 +222,63 @@ impl<'a> Discrete<'a> {
                 &mut self.blocks[q],
                 &mut self.scratch,
             )?;
+            res = res.max(lr.collocation).max(lr.continuity);
+        }
+        Ok(res)
+    }
+
+    /// [`linearize`] for a linear system with constant coefficients: a subinterval of the same
+    /// region and width as the last one condensed (to within a few units of rounding: the two
+    /// halves of a halved subinterval) shares its condensation, copied, and has only its
+    /// right-hand sides evaluated. A uniform mesh condenses once per region, a halved one once
+    /// per pair.
+    fn linearize_constant<S: OdeSystem, C: Conditions>(
+        &mut self,
+        prob: &Problem<S, C>,
+    ) -> Result<f64, BvpError> {
+        let lay = self.lay;
+        let (mstar, kn) = (lay.mstar, lay.local());
+        // (region, width, subinterval that holds the condensation) of the last one condensed.
+        let mut last: Option<(usize, f64, usize)> = None;
+        let mut res: f64 = 0.0;
+        for (q, iv) in self.intervals.iter().enumerate() {
+            let zl = &self.z[iv.state..iv.state + mstar];
+            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
+            let w = &self.w[q * kn..(q + 1) * kn];
+            let shared = last
+                .filter(|&(r, h, _)| r == iv.region && (h - iv.h).abs() <= 8.0 * f64::EPSILON * h)
+                .map(|(_, _, at)| at);
+            let lr = match shared {
+                Some(at) => {
+                    let (done, rest) = self.blocks.split_at_mut(q);
+                    rest[0].copy_condensation(&done[at]);
+                    refresh_residual(
+                        &prob.system,
+                        lay,
+                        iv,
+                        zl,
+                        zr,
+                        w,
+                        &self.p,
+                        &mut rest[0],
+                        &mut self.scratch,
+                    )?
+                }
+                None => {
+                    last = Some((iv.region, iv.h, q));
+                    linearize(
+                        &prob.system,
+                        lay,
+                        iv,
+                        zl,
+                        zr,
+                        w,
+                        &self.p,
+                        &mut self.blocks[q],
+                        &mut self.scratch,
+                    )?
+                }
+            };
             res = res.max(lr.collocation).max(lr.continuity);
         }
         Ok(res)
@@ -273,11 +341,14 @@ impl<'a> Discrete<'a> {
         let lay = self.lay;
         let (mstar, _) = (lay.mstar, lay.local());
         let n = self.intervals.len();
-        let mut res = self
-            .over_intervals(|iv, zl, zr, w, p, block, sc| {
+        let mut res = if prob.system.is_linear() && prob.system.has_constant_coefficients() {
+            self.linearize_constant(prob)
+        } else {
+            self.over_intervals(|iv, zl, zr, w, p, block, sc| {
                 linearize(&prob.system, lay, iv, zl, zr, w, p, block, sc)
             })
-            .map_err(|e| with_intervals(e, n))?;
+        }
+        .map_err(|e| with_intervals(e, n))?;
         res = res.max(self.conditions_residual(&prob.conditions)?);
         let (mut dgdy, mut dgdp) = (
             std::mem::take(&mut self.dgdy),

@@ -48,6 +48,20 @@ pub(crate) struct LocalBlock {
     pub abs_jacobian: Vec<f64>,
 }
 
+impl LocalBlock {
+    /// Overwrites the condensation of this block with `other`'s (same region and width, constant
+    /// coefficients), reusing the buffers; [`refresh_residual`] then sets this subinterval's
+    /// right-hand sides.
+    pub fn copy_condensation(&mut self, other: &LocalBlock) {
+        self.lu.copy_from(&other.lu);
+        self.xyphi.clone_from(&other.xyphi);
+        self.gamma.clone_from(&other.gamma);
+        self.pi.clone_from(&other.pi);
+        self.crhs.clone_from(&other.crhs);
+        self.abs_jacobian.clone_from(&other.abs_jacobian);
+    }
+}
+
 /// Work arrays reused across subintervals.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Scratch {
@@ -198,9 +212,17 @@ fn collocation_residual<S: OdeSystem>(
     let mut fmax: f64 = 0.0;
     sc.zr.resize(mstar, 0.0);
     sc.f.resize(n, 0.0);
+    // The first Newton step from a zero start (every step of a linear problem): the state is
+    // zero at every point.
+    let zero = zl.iter().chain(w).all(|&v| v == 0.0);
+    if zero {
+        sc.zr.iter_mut().for_each(|v| *v = 0.0);
+    }
     for r in 0..k {
         let xr = iv.x + iv.h * lay.t.basis.points()[r];
-        state_at_point(lay, r, &sc.hp, zl, w, &mut sc.zr);
+        if !zero {
+            state_at_point(lay, r, &sc.hp, zl, w, &mut sc.zr);
+        }
         sys.rhs(xr, iv.region, &sc.zr, p, &mut sc.f);
         check_finite(&sc.f, xr, iv.region, "rhs")?;
         for i in 0..n {

@@ -24,6 +24,16 @@ pub trait OdeSystem {
         false
     }
 
+    /// Declares, for a linear system, that `df/dz` and `df/dp` do not depend on `x` within a
+    /// region (constant coefficients; the inhomogeneous part `f(x, 0, 0)` may still vary). The
+    /// solver then condenses the collocation equations once per region and subinterval width
+    /// and reuses the blocks on every subinterval of that width (a uniform mesh condenses
+    /// once). Ignored unless [`is_linear`](OdeSystem::is_linear). Declaring it for coefficients
+    /// that vary with `x` gives wrong answers.
+    fn has_constant_coefficients(&self) -> bool {
+        false
+    }
+
     /// Writes `f_i(x, z, p)` into `f` (length `n`). `region` says which side of an interface `x`
     /// belongs to.
     fn rhs(&self, x: f64, region: usize, z: &[f64], p: &[f64], f: &mut [f64]);
@@ -88,6 +98,7 @@ pub struct FnSystem<F, J = NoJacobian> {
     jacobian: Option<J>,
     parameters: usize,
     linear: bool,
+    constant: bool,
 }
 
 impl FnSystem<()> {
@@ -121,6 +132,7 @@ impl FnSystem<()> {
             jacobian: None,
             parameters: 0,
             linear: false,
+            constant: false,
         }
     }
 }
@@ -129,6 +141,28 @@ impl<F, J> FnSystem<F, J> {
     /// Declare the system affine (one Newton step).
     pub fn linear(mut self) -> Self {
         self.linear = true;
+        self
+    }
+
+    /// Declare the system affine with coefficients that do not depend on `x` within a region
+    /// (implies [`linear`](FnSystem::linear)); see [`OdeSystem::has_constant_coefficients`].
+    ///
+    /// ```
+    /// use bvp::*;
+    /// // u'' = -u + x: constant coefficients, a forcing that varies.
+    /// let sys = FnSystem::new(vec![2], |x, z: &[f64], _p: &[f64], f: &mut [f64]| f[0] = -z[0] + x)
+    ///     .constant_coefficients();
+    /// let bc = LinearConditions::new()
+    ///     .dirichlet(Endpoint::start(0), 0, 0.0)
+    ///     .dirichlet(Endpoint::end(0), 0, 1.0);
+    /// let sol = solve(&Problem::new(sys, bc, Domain::interval(0.0, 1.0)?)?, &SolverOptions::default())?;
+    /// // u = x + (1 - 1) sin x / sin 1 = x.
+    /// assert!((sol.value(0.3, 0, 0)? - 0.3).abs() < 1e-9);
+    /// # Ok::<(), BvpError>(())
+    /// ```
+    pub fn constant_coefficients(mut self) -> Self {
+        self.linear = true;
+        self.constant = true;
         self
     }
 
@@ -151,6 +185,7 @@ impl<F, J> FnSystem<F, J> {
             jacobian: Some(jacobian),
             parameters: self.parameters,
             linear: self.linear,
+            constant: self.constant,
         }
     }
 }
@@ -168,6 +203,9 @@ where
     }
     fn is_linear(&self) -> bool {
         self.linear
+    }
+    fn has_constant_coefficients(&self) -> bool {
+        self.constant
     }
     fn rhs(&self, x: f64, region: usize, z: &[f64], p: &[f64], f: &mut [f64]) {
         (self.rhs)(x, region, z, p, f)

@@ -66,6 +66,9 @@ impl OdeSystem for Eq6 {
     fn is_linear(&self) -> bool {
         true
     }
+    fn has_constant_coefficients(&self) -> bool {
+        true
+    }
     fn rhs(&self, _x: f64, _region: usize, z: &[f64], _p: &[f64], f: &mut [f64]) {
         f[0] = -self.h1 * z[4] - self.h2 * z[2] + self.h3 * z[0] - self.h4;
     }

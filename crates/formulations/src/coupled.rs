@@ -71,6 +71,9 @@ impl OdeSystem for Eq5 {
     fn is_linear(&self) -> bool {
         true
     }
+    fn has_constant_coefficients(&self) -> bool {
+        true
+    }
     fn rhs(&self, _x: f64, _region: usize, z: &[f64], p: &[f64], f: &mut [f64]) {
         f[0] = self.a4 - self.a1 * z[2] - self.a2 * z[0] - self.a3 * z[5];
         f[1] = (self.a4 * z[4] + self.a3 * z[1]) / self.a5;
