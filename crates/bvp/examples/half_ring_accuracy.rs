@@ -134,7 +134,7 @@ fn main() -> Result<(), BvpError> {
         .derivative(b, 0, 3, 0.0)
         .dirichlet(b, 1, 0.0);
     let coupled = Problem::new(coupled, coupled_bc, domain)?;
-    for k in 6..=7 {
+    for k in 3..=7 {
         for tol in [1e-6, 1e-8, 1e-10] {
             let opts = options(k, tol, p);
             for (form, sol) in [
@@ -143,10 +143,9 @@ fn main() -> Result<(), BvpError> {
             ] {
                 match sol {
                     Ok(s) => println!(
-                        "dense-error {form} k={k} tol={tol:e} intervals={} max_error={:.2e} {}",
+                        "dense-error {form} k={k} tol={tol:e} intervals={} max_error={:.2e}",
                         s.diagnostics().intervals,
-                        max_error(&s, &c),
-                        s.diagnostics()
+                        max_error(&s, &c)
                     ),
                     Err(e) => println!("dense-error {form} k={k} tol={tol:e} refused: {e}"),
                 }
