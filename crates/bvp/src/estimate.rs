@@ -18,6 +18,9 @@ pub(crate) struct Estimate {
     pub ratio: Vec<f64>,
     /// Order that attains it.
     pub order: Vec<usize>,
+    /// The theoretical order of the entry that attains it (at least `order`): the fastest the
+    /// error can grow where the next mesh is coarser.
+    pub theory: Vec<usize>,
     /// Largest absolute error estimate per component and derivative.
     pub abs: Vec<Vec<f64>>,
     /// Overall maximum of `ratio`.
@@ -118,6 +121,7 @@ pub(crate) fn unknown(d: &Discrete<'_>) -> Estimate {
     Estimate {
         ratio: vec![f64::INFINITY; nint],
         order: vec![lay.k(); nint],
+        theory: vec![lay.k(); nint],
         abs: lay.orders.iter().map(|&m| vec![f64::INFINITY; m]).collect(),
         max_ratio: f64::INFINITY,
         diff: vec![f64::INFINITY; lay.mstar],
@@ -146,6 +150,7 @@ pub(crate) fn estimate(
     let nint = coarse.intervals.len();
     let mut ratio = vec![0.0; nint];
     let mut order = vec![k + 1; nint];
+    let mut theory_of = vec![k + 1; nint];
     let mut abs: Vec<Vec<f64>> = lay.orders.iter().map(|&m| vec![0.0; m]).collect();
     let mut vc = vec![0.0; mstar];
     let mut vf = vec![0.0; mstar];
@@ -211,12 +216,14 @@ pub(crate) fn estimate(
     }
     // Pass 2: orders per state entry, then the scaled estimate per subinterval.
     let mut orders = vec![0.0f64; mstar];
+    let mut theories = vec![0usize; mstar];
     for (i, &m) in lay.orders.iter().enumerate() {
         for j in 0..m {
             let c = lay.offsets[i] + j;
             // Between mesh points O(h^(k+m-j)), but never better than the O(h^(2k)) that the
             // mesh values carry everywhere (it dominates when k < m).
             let theory = (k + m - j).min(2 * k);
+            theories[c] = theory;
             orders[c] = assumed_order(theory, k, previous.map(|p| p[c]), diff[c]);
         }
     }
@@ -243,6 +250,7 @@ pub(crate) fn estimate(
                 if r > ratio[q] {
                     ratio[q] = r;
                     order[q] = p.round().max(1.0) as usize;
+                    theory_of[q] = theories[c].max(order[q]);
                 }
             }
         }
@@ -258,6 +266,7 @@ pub(crate) fn estimate(
     Estimate {
         ratio,
         order,
+        theory: theory_of,
         abs,
         max_ratio,
         diff,
@@ -273,7 +282,8 @@ pub(crate) fn estimate(
 const SAFETY: f64 = 0.25;
 
 /// The next coarse mesh: each region's subintervals are placed by equidistributing the density
-/// `(ratio / SAFETY)^(1/p) / h` that would bring the fine mesh's error to `SAFETY` everywhere.
+/// `(ratio / SAFETY)^(1/p) / h` that would bring the fine mesh's error to `SAFETY` everywhere
+/// (`p` the assumed order where the mesh is refined, the theoretical one where it is coarsened).
 /// Densities may fall at most by 4 and rise at most by 16 per step.
 pub(crate) fn next_mesh(mesh: &Mesh, est: &Estimate) -> Mesh {
     let mut regions = Vec::with_capacity(mesh.region_count());
@@ -285,7 +295,18 @@ pub(crate) fn next_mesh(mesh: &Mesh, est: &Estimate) -> Mesh {
         for (l, w) in pts.windows(2).enumerate() {
             let h = w[1] - w[0];
             let q = q0 + l;
-            let factor = (est.ratio[q] / SAFETY).powf(1.0 / est.order[q] as f64);
+            // The order is known only to lie between the assumed one and the theoretical one:
+            // refine by the lower (more points), coarsen by the higher (fewer removed), so
+            // that the next fine mesh's error stays below SAFETY whichever holds. (Coarsening
+            // by the assumed order 7 where the true one was 13 turned the coupled half ring's
+            // estimate of 1.3 on 8 subintervals into 13.8 on the proposed 6.)
+            let ratio = est.ratio[q] / SAFETY;
+            let p = if ratio >= 1.0 {
+                est.order[q]
+            } else {
+                est.theory[q]
+            };
+            let factor = ratio.powf(1.0 / p as f64);
             rho.push(factor.clamp(0.25, 16.0) / h);
         }
         let mass: f64 = rho
