@@ -226,6 +226,13 @@ impl Solution {
             });
         }
         let (q, t) = self.locate(region, x)?;
+        if derivative < m && (t == 0.0 || t == 1.0) {
+            // At a mesh point the state holds the value (to the continuity residual at a
+            // subinterval's right end): the series need not be built for it.
+            let (_, _, _, state) = self.intervals[q];
+            let end = if t == 0.0 { 0 } else { self.lay.mstar };
+            return Ok(self.z[state + end + self.lay.offsets[component] + derivative]);
+        }
         Ok(crate::dense::clenshaw(
             self.piece(q, component, 1 + derivative),
             t,
@@ -355,8 +362,24 @@ impl Solution {
             });
         }
         let (q, t) = self.locate(region, x)?;
-        Ok(self.cumulative[q * self.lay.n + component]
-            + crate::dense::clenshaw(self.piece(q, component, 0), t))
+        let before = self.cumulative[q * self.lay.n + component];
+        // At a mesh point the subinterval's part is nothing or its whole quadrature: the
+        // series need not be built for it.
+        if t == 0.0 {
+            return Ok(before);
+        }
+        if t == 1.0 {
+            let (_, _, h, state) = self.intervals[q];
+            let (mstar, kn) = (self.lay.mstar, self.lay.local());
+            return Ok(before
+                + self.lay.integral_over(
+                    h,
+                    &self.z[state..state + mstar],
+                    &self.w[q * kn..(q + 1) * kn],
+                    component,
+                ));
+        }
+        Ok(before + crate::dense::clenshaw(self.piece(q, component, 0), t))
     }
 
     /// Internal: the pieces needed to warm-start another solve.
