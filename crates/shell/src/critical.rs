@@ -18,10 +18,42 @@ fn negative(alpha2: f64, kbar: f64, wbar2: f64) -> bool {
     cubic_discriminant(r.h1, r.h2, r.h3) < 0.0
 }
 
+/// Entries of the per-thread memo of [`first_critical_wbar2`].
+const MEMO_SLOTS: usize = 64;
+
+/// A memo entry: the bits of `(alpha2, kbar)` and the answer.
+type MemoEntry = Option<(u64, u64, Option<f64>)>;
+
+thread_local! {
+    /// Direct-mapped memo of the last rings seen on this thread: a sweep over speed or load
+    /// meets the same `(alpha^2, kbar)` in every case, and the scan costs about 300
+    /// discriminant evaluations (8% of a half-ring collocation case of `ringstiff sweep`).
+    static MEMO: std::cell::RefCell<[MemoEntry; MEMO_SLOTS]> =
+        const { std::cell::RefCell::new([None; MEMO_SLOTS]) };
+}
+
 /// The smallest zero of the discriminant in `(0, 1)` for the ring `(alpha2, kbar)`, or `None`
 /// if it stays negative up to the membrane speed. Brackets the first sign change on a geometric
-/// grid from `1e-6 alpha^2` (ratio 1.05), then bisects to a relative width of `4 eps`.
+/// grid from `1e-6 alpha^2` (ratio 1.05), then bisects to a relative width of `4 eps`. The
+/// answer is a pure function of the two groups, memoised per thread.
 pub(crate) fn first_critical_wbar2(alpha2: f64, kbar: f64) -> Option<f64> {
+    let key = (alpha2.to_bits(), kbar.to_bits());
+    let slot = (key.0 ^ key.1.rotate_left(17)).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 58;
+    let slot = slot as usize % MEMO_SLOTS;
+    let hit = MEMO.with(|m| match m.borrow()[slot] {
+        Some((a, k, answer)) if (a, k) == key => Some(answer),
+        _ => None,
+    });
+    if let Some(answer) = hit {
+        return answer;
+    }
+    let answer = scan(alpha2, kbar);
+    MEMO.with(|m| m.borrow_mut()[slot] = Some((key.0, key.1, answer)));
+    answer
+}
+
+/// [`first_critical_wbar2`] without the memo.
+fn scan(alpha2: f64, kbar: f64) -> Option<f64> {
     let upto = 1.0 - f64::EPSILON;
     let mut lo = (SCAN_START * alpha2).min(0.5);
     if !negative(alpha2, kbar, lo) {
@@ -47,4 +79,28 @@ pub(crate) fn first_critical_wbar2(alpha2: f64, kbar: f64) -> Option<f64> {
         }
     }
     Some(hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_memo_returns_what_the_scan_finds() {
+        // The paper's model (docs/MATH.md section 8) and a thick, stiff ring, interleaved so
+        // that the memo is read back for both.
+        let rings = [
+            (3.121e-5, 4.146e-2),
+            (1e-3, 50.0),
+            (3.121e-5, 4.146e-2),
+            (1e-3, 50.0),
+        ];
+        for (alpha2, kbar) in rings {
+            assert_eq!(first_critical_wbar2(alpha2, kbar), scan(alpha2, kbar));
+        }
+        // Keys differing in the last bit are different rings.
+        let a = 3.121e-5f64;
+        let next = f64::from_bits(a.to_bits() + 1);
+        assert_eq!(first_critical_wbar2(next, 4.146e-2), scan(next, 4.146e-2));
+    }
 }
