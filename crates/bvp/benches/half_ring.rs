@@ -13,7 +13,9 @@
 //! max_error`, where `max_error` is `max_theta |z - z_ref| / max_theta |z_ref|` over the 998
 //! angles (and the same for `psi` on the coupled form). Every solve uses one [`Workspace`] held
 //! across iterations, as a caller in a loop would; the group `fresh_workspace` times `solve`,
-//! which builds one per call. The group `dense_eval` times evaluating `z` and `int_0^theta z`
+//! which builds one per call. The group `start_mesh` varies the start mesh (4, 5, 6, 8
+//! subintervals) at tol 1e-6, for the comparison at equal dense-grid error with other solvers.
+//! The group `dense_eval` times evaluating `z` and `int_0^theta z`
 //! (the exact integral the Eq. 6 routes build `psi` from) at the 998 angles.
 
 use std::time::Duration;
@@ -298,6 +300,57 @@ fn work_precision(cr: &mut Criterion) {
     group.finish();
 }
 
+/// The start mesh as a work-precision variable, at a loose tolerance (1e-6) that the first pass
+/// meets: COLNEW's configurations are compared this way in the README (the fastest solve whose
+/// dense-grid error is below a target), and with `initial_intervals = 5` both solvers solve
+/// 5 + 10 subintervals.
+fn start_meshes(cr: &mut Criterion) {
+    let case = reference();
+    let sixth = sixth_problem(&case);
+    let coupled = coupled_problem(&case);
+    let mut group = cr.benchmark_group("start_mesh");
+    group
+        .sample_size(20)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(900));
+    let mut ws = Workspace::new();
+    let start = Start::default();
+    for k in [6, 7] {
+        for n0 in [4, 5, 6, 8] {
+            let opts = SolverOptions {
+                initial_intervals: n0,
+                ..options(k, 1e-6, case.pstar)
+            };
+            for (form, solved) in [
+                ("eq6", solve(&sixth, &opts)),
+                ("coupled", solve(&coupled, &opts)),
+            ] {
+                let Ok(s) = solved else {
+                    println!("start-mesh {form} k={k} n0={n0} refused");
+                    continue;
+                };
+                println!(
+                    "start-mesh {form} k={k} tol=1e-6 n0={n0} intervals={} solved={} max_error={:.2e}",
+                    s.diagnostics().intervals,
+                    s.diagnostics().intervals_solved,
+                    max_error(&s, &case, 0)
+                );
+                let id = BenchmarkId::new(format!("{form}_k{k}"), n0);
+                if form == "eq6" {
+                    group.bench_with_input(id, &opts, |b, o| {
+                        b.iter(|| solve_with(&sixth, o, &start, &mut ws).expect("solve"))
+                    });
+                } else {
+                    group.bench_with_input(id, &opts, |b, o| {
+                        b.iter(|| solve_with(&coupled, o, &start, &mut ws).expect("solve"))
+                    });
+                }
+            }
+        }
+    }
+    group.finish();
+}
+
 /// `solve` (a fresh workspace per call: the basis tables are rebuilt) against `solve_with`.
 fn fresh_workspace(cr: &mut Criterion) {
     let case = reference();
@@ -377,6 +430,7 @@ fn linear_solvers(cr: &mut Criterion) {
 criterion_group!(
     benches,
     work_precision,
+    start_meshes,
     fresh_workspace,
     dense_eval,
     linear_solvers

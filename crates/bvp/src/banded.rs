@@ -236,34 +236,41 @@ impl BorderedBand {
                 .iter()
                 .chain(&self.pborder)
                 .fold(big, |a, v| a.max(v.abs()));
+            let inv = 1.0 / pv;
             for a in 0..self.active.len() {
-                let r = self.active[a];
                 let v = self.colvals[a];
                 if v == 0.0 {
                     continue;
                 }
-                let l = v / pv;
+                let r = self.active[a];
+                let l = v * inv;
                 self.elim.push((r, l));
                 if pe > self.start[r] + w {
                     self.rebase(r, j + 1);
                 }
                 let rs = self.start[r];
-                // row r -= l * row p over columns j..pe (row r starts at or before j, or at j + 1
-                // after a rebase, in which case column j is skipped).
-                let (from, skip) = if j >= rs { (j - rs, 0) } else { (0, rs - j) };
-                let row = &mut self.band[r * w + from..r * w + from + (pe - j - skip)];
-                for (x, &y) in row.iter_mut().zip(&self.prow[skip..]) {
-                    *x -= l * y;
-                }
+                // row r -= l * row p over columns j + 1..pe; column j becomes zero (row r
+                // starts at or before j, or at j + 1 after a rebase).
+                let row = &mut self.band[r * w..(r + 1) * w];
                 if j >= rs {
-                    self.band[r * w + j - rs] = 0.0;
+                    row[j - rs] = 0.0;
                 }
-                self.end[r] = self.end[r].max(pe);
-                for (x, &y) in self.border[r * nb..(r + 1) * nb]
-                    .iter_mut()
-                    .zip(&self.pborder)
-                {
+                let from = (j + 1).max(rs);
+                let dst = &mut row[from - rs..pe - rs];
+                let src = &self.prow[from - j..];
+                for (x, &y) in dst.iter_mut().zip(src) {
                     *x -= l * y;
+                }
+                if pe > self.end[r] {
+                    self.end[r] = pe;
+                }
+                if nb > 0 {
+                    for (x, &y) in self.border[r * nb..(r + 1) * nb]
+                        .iter_mut()
+                        .zip(&self.pborder)
+                    {
+                        *x -= l * y;
+                    }
                 }
             }
             self.elim_ptr.push(self.elim.len());
