@@ -158,7 +158,13 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
             nested.as_deref(),
         );
         if est.max_ratio <= 1.0 {
-            match checks::accept(opts, &mut coarse, &mut fine, &mut est) {
+            match checks::accept(
+                &setup.problem.system,
+                opts,
+                &mut coarse,
+                &mut fine,
+                &mut est,
+            ) {
                 Ok(Some(cond)) => {
                     let outcome = finish(
                         setup,

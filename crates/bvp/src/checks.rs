@@ -6,6 +6,7 @@ use crate::discrete::Discrete;
 use crate::error::{BvpError, Singularity};
 use crate::estimate::Estimate;
 use crate::options::SolverOptions;
+use crate::problem::OdeSystem;
 
 /// Condition estimates above this are checked for growth under mesh halving.
 const SINGULAR_FLOOR: f64 = 1e9;
@@ -52,7 +53,8 @@ impl Conditioning {
 /// Checks at acceptance of `fine` (the halving of `coarse`): growth of the condition estimate
 /// under halving, its size, and whether the tolerance is above the rounding floor. `Ok(None)`
 /// when the estimate with the rounding floor added no longer meets the tolerance (refine).
-pub(crate) fn accept(
+pub(crate) fn accept<S: OdeSystem>(
+    sys: &S,
     opts: &SolverOptions,
     coarse: &mut Discrete<'_>,
     fine: &mut Discrete<'_>,
@@ -72,7 +74,7 @@ pub(crate) fn accept(
         }
     }
     bounded(opts, fine, cond)?;
-    let change = fine.rounding_probe()?;
+    let change = fine.rounding_probe(sys)?;
     let floor: Vec<f64> = change.iter().map(|c| ROUNDING_SAFETY * c).collect();
     let (_, _, relative) = rounding_floor(opts, fine, &change);
     let (worst, requested, attainable) = est.floor_ratio(&floor);

@@ -82,6 +82,9 @@ pub(crate) struct Discrete<'a> {
     /// spare: dropping them made every solve return its largest buffers to the allocator and
     /// fault fresh pages in again (45% of the half-ring bench's time in the kernel).
     parked: Vec<LocalBlock>,
+    /// The collocation and continuity residual of the current iterate, left by the rounding
+    /// probe for the diagnostics.
+    probe_residual: Option<f64>,
     scratch: Scratch,
     pub(crate) solver: LinearSolver,
     pub(crate) band: BorderedBand,
@@ -155,6 +158,7 @@ impl<'a> Discrete<'a> {
             p,
             blocks,
             parked,
+            probe_residual: None,
             scratch,
             solver,
             band,
@@ -179,6 +183,18 @@ impl<'a> Discrete<'a> {
             residual_norms(&prob.system, lay, iv, zl, zr, w, p, sc)
         })?;
         Ok(res.max(self.conditions_residual(&prob.conditions)?))
+    }
+
+    /// The residual of the current iterate with its conditions: the norms the rounding probe
+    /// left, if it ran on this iterate, else a pass of its own ([`residual`](Self::residual)).
+    pub fn final_residual<S: OdeSystem, C: Conditions>(
+        &mut self,
+        prob: &Problem<S, C>,
+    ) -> Result<f64, BvpError> {
+        match self.probe_residual.take() {
+            Some(r) => Ok(r.max(self.conditions_residual(&prob.conditions)?)),
+            None => self.residual(prob),
+        }
     }
 
     /// Give back the buffers for reuse.
@@ -461,6 +477,7 @@ impl<'a> Discrete<'a> {
     }
 
     fn apply(&mut self, d: &[f64], dw: &[f64], lambda: f64) {
+        self.probe_residual = None;
         let nz = self.z.len();
         for (a, b) in self.z.iter_mut().zip(&d[..nz]) {
             *a += lambda * b;
@@ -580,7 +597,10 @@ impl<'a> Discrete<'a> {
     /// last factorization. It measures how much the formulation amplifies the rounding in
     /// evaluating `f`, which no scaling of the unknowns removes (cancellation between large
     /// terms of `f`, as in the nearly inextensible ring).
-    pub fn rounding_probe(&mut self) -> Result<Vec<f64>, BvpError> {
+    ///
+    /// The residual norms at the iterate come out of the same pass (see
+    /// [`take_probe_residual`](Self::take_probe_residual)).
+    pub fn rounding_probe<S: OdeSystem>(&mut self, sys: &S) -> Result<Vec<f64>, BvpError> {
         let lay = self.lay;
         let (mstar, kn) = (lay.mstar, lay.local());
         let eps = f64::EPSILON / 2.0;
@@ -605,11 +625,26 @@ impl<'a> Discrete<'a> {
         let mut v = vec![0.0; kn];
         let mut out = vec![0.0; mstar];
         let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut residual: f64 = 0.0;
         for (q, iv) in self.intervals.iter().enumerate() {
             let b = &self.blocks[q];
             let zl = &self.z[iv.state..iv.state + mstar];
+            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
             let w = &self.w[q * kn..(q + 1) * kn];
-            crate::local::rounding_sizes(lay, b, iv.h, zl, w, &mut self.scratch, &mut v);
+            let lr = crate::local::rounding_sizes(
+                sys,
+                lay,
+                iv,
+                b,
+                zl,
+                zr,
+                w,
+                &self.p,
+                &mut self.scratch,
+                &mut v,
+            )
+            .map_err(|e| with_intervals(e, self.intervals.len()))?;
+            residual = residual.max(lr.collocation).max(lr.continuity);
             for vr in v.iter_mut() {
                 *vr *= eps;
             }
@@ -618,7 +653,6 @@ impl<'a> Discrete<'a> {
             // eps (|z_{l+1}| + |Gamma z_l|) with pseudo-random signs: unlike that of f, it is
             // not correlated from one subinterval to the next. (`|Gamma| |z_l|` instead, to
             // cover cancellation in forming `Gamma`, was measured 40 times too pessimistic.)
-            let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
             for r in 0..mstar {
                 let mut gz = 0.0;
                 for c in 0..mstar {
@@ -647,6 +681,7 @@ impl<'a> Discrete<'a> {
             change[i % mstar] = change[i % mstar].max(v.abs());
         }
         self.rhs = d;
+        self.probe_residual = Some(residual);
         Ok(change)
     }
 

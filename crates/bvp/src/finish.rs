@@ -26,8 +26,8 @@ pub(crate) fn finish<S: OdeSystem, C: Conditions>(
     compared: Option<Mesh>,
 ) -> Result<Solution, BvpError> {
     // The residual at the returned solution (Newton's last report is taken before its last
-    // step).
-    let residual = d.residual(setup.problem)?;
+    // step), from the rounding probe's pass when it ran on this iterate.
+    let residual = d.final_residual(setup.problem)?;
     let diagnostics = diagnostics(setup, d, est, cond, log, residual, clock);
     Ok(Solution::from_discrete(d, diagnostics, compared))
 }

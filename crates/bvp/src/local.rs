@@ -473,29 +473,46 @@ pub(crate) fn residual_norms<S: OdeSystem>(
 
 /// The size of the rounding in each collocation equation `w - f(x, Z)` at the iterate
 /// `(zl, w)`: `2 |w| + sum_j |df/dZ_j| |Z_j|` (with `|f| = |w|` at a solution), from the
-/// Jacobian of the last linearisation.
-pub(crate) fn rounding_sizes(
+/// Jacobian of the last linearisation. Returns the residual norms at the iterate as well
+/// (`zr` the next state), computed from the same states: the probe runs on the solution about
+/// to be returned, whose diagnostics report them.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn rounding_sizes<S: OdeSystem>(
+    sys: &S,
     lay: &Layout,
+    iv: &Interval,
     block: &LocalBlock,
-    h: f64,
     zl: &[f64],
+    zr: &[f64],
     w: &[f64],
+    p: &[f64],
     sc: &mut Scratch,
     out: &mut [f64],
-) {
+) -> Result<LocalResidual, BvpError> {
     let (n, mstar) = (lay.n, lay.mstar);
     let mmax = *lay.orders.iter().max().unwrap_or(&1);
-    fill_powers(&mut sc.hp, &mut sc.hf, h, mmax);
+    fill_powers(&mut sc.hp, &mut sc.hf, iv.h, mmax);
     sc.zr.resize(mstar, 0.0);
+    sc.f.resize(n, 0.0);
+    let mut fmax: f64 = 0.0;
     for r in 0..lay.k() {
         state_at_point(lay, r, &sc.hp, zl, w, &mut sc.zr);
+        let xr = iv.x + iv.h * lay.t.basis.points()[r];
+        sys.rhs(xr, iv.region, &sc.zr, p, &mut sc.f);
+        check_finite(&sc.f, xr, iv.region, "rhs")?;
         for i in 0..n {
             let row = r * n + i;
+            fmax = fmax.max((w[row] - sc.f[i]).abs());
             let a = &block.abs_jacobian[row * mstar..(row + 1) * mstar];
             out[row] =
                 2.0 * w[row].abs() + a.iter().zip(&sc.zr).map(|(d, z)| d * z.abs()).sum::<f64>();
         }
     }
+    continuity_residual(lay, &sc.hp, &sc.hf, zl, zr, w, &mut sc.e);
+    Ok(LocalResidual {
+        collocation: fmax,
+        continuity: sc.e.iter().fold(0.0f64, |a, v| a.max(v.abs())),
+    })
 }
 
 /// The continuity right-hand side `-B W^-1 v` that a perturbation `v` of the collocation
