@@ -18,8 +18,17 @@ fn closed_forms(cr: &mut Criterion) {
         let groups = Groups::new(3.121e-5, 4.068e-5, 0.04146, -1.0).unwrap();
         b.iter(|| Coefficients::new(black_box(&groups)))
     });
-    // Groups::new locates the ring's first critical speed (docs/MATH.md section 3.2) once.
+    // Groups::new locates the ring's first critical speed (docs/MATH.md section 3.2), memoised
+    // per thread by (alpha^2, kbar): a new ring every iteration times the scan, the same ring
+    // (another speed, as in a speed sweep) the memo.
     g.bench_function("groups (with the critical-speed scan)", |b| {
+        let mut kbar = 0.04146f64;
+        b.iter(|| {
+            kbar = f64::from_bits(kbar.to_bits() + 1);
+            Groups::new(black_box(3.121e-5), 4.068e-5, kbar, -1.0).unwrap()
+        })
+    });
+    g.bench_function("groups (the same ring: memoised critical speed)", |b| {
         b.iter(|| Groups::new(black_box(3.121e-5), 4.068e-5, 0.04146, -1.0).unwrap())
     });
     g.bench_function("roots", |b| {
