@@ -63,6 +63,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
     // The user function's failure, if every attempt ended in one.
     let mut non_finite: Option<BvpError> = None;
     let mut all_non_finite = true;
+    let start_mesh = mesh.clone();
     for attempt in 0..=refinements {
         let mut d = Discrete::new(
             &setup.lay,
@@ -107,6 +108,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
                     last_correction: f64::INFINITY,
                     last_residual: f64::INFINITY,
                     converged: false,
+                    pseudo_transient: None,
                 });
                 non_finite = Some(e);
             }
@@ -122,6 +124,34 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
         }
         mesh = next;
     }
+    // Plain Newton failed on every mesh from a cold start: pseudo-transient continuation on the
+    // start mesh (not for a start from another mesh of this solve: its caller has a fallback).
+    if !setup.linear
+        && opts.pseudo_transient_steps > 0
+        && !matches!(source, Source::Discrete(_))
+    {
+        match crate::pseudo_transient::solve(
+            setup,
+            start_mesh,
+            params,
+            source,
+            ws,
+            &mut log.iterations,
+        ) {
+            Ok((d, attempt)) => {
+                log.meshes += 1;
+                log.solved += d.mesh.intervals();
+                log.failures.append(&mut tried);
+                log.failures.push(attempt);
+                return Ok(d);
+            }
+            Err(Ok(attempt)) => tried.push(attempt),
+            Err(Err(e)) => {
+                log.failures.append(&mut tried);
+                return Err(e);
+            }
+        }
+    }
     let last = tried.last().cloned().unwrap_or(NewtonAttempt {
         intervals: mesh.intervals(),
         iterations: 0,
@@ -129,6 +159,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
         last_correction: f64::INFINITY,
         last_residual: f64::INFINITY,
         converged: false,
+        pseudo_transient: None,
     });
     log.failures.extend(tried.iter().cloned());
     if all_non_finite {
@@ -166,7 +197,7 @@ pub(crate) fn placeholder_diagnostics<S, C>(setup: &Setup<'_, S, C>) -> Diagnost
 }
 
 /// First iterate on `d` from `source`.
-fn initialize<S: OdeSystem, C: Conditions>(
+pub(crate) fn initialize<S: OdeSystem, C: Conditions>(
     d: &mut Discrete<'_>,
     setup: &Setup<'_, S, C>,
     source: Source<'_, '_>,

@@ -20,6 +20,44 @@ pub struct NewtonAttempt {
     pub last_residual: f64,
     /// Whether Newton converged on this mesh.
     pub converged: bool,
+    /// The pseudo-transient continuation that preceded this Newton run, when plain Newton had
+    /// failed on the start mesh and its halvings (`None`: Newton from the start itself). Absent
+    /// from JSON written before it existed.
+    #[serde(default)]
+    pub pseudo_transient: Option<PseudoTransientRun>,
+}
+
+/// What a pseudo-transient continuation did on one mesh (see
+/// [`SolverOptions::pseudo_transient_steps`](crate::SolverOptions::pseudo_transient_steps)).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PseudoTransientRun {
+    /// Pseudo-time steps accepted.
+    pub steps: usize,
+    /// Pseudo-time steps rejected (non-finite or diverging residual; the step size was cut).
+    pub rejected: usize,
+    /// Times the continuation handed its iterate to plain Newton.
+    pub handoffs: usize,
+    /// The last pseudo-time step size (of the scaled equations `u^(m) = f`).
+    pub last_time_step: f64,
+    /// Max-norm of the residual at the start and at the last iterate of the continuation.
+    pub start_residual: f64,
+    /// See [`start_residual`](Self::start_residual).
+    pub last_residual: f64,
+}
+
+impl fmt::Display for PseudoTransientRun {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "pseudo-transient continuation: {} steps ({} rejected), {} handoffs to Newton, last step {:.2e}, residual {:.2e} -> {:.2e}",
+            self.steps,
+            self.rejected,
+            self.handoffs,
+            self.last_time_step,
+            self.start_residual,
+            self.last_residual
+        )
+    }
 }
 
 impl fmt::Display for NewtonAttempt {
@@ -33,7 +71,11 @@ impl fmt::Display for NewtonAttempt {
             self.smallest_damping,
             self.last_correction,
             self.last_residual
-        )
+        )?;
+        if let Some(run) = &self.pseudo_transient {
+            write!(f, " after {run}")?;
+        }
+        Ok(())
     }
 }
 

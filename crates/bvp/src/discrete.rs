@@ -45,6 +45,7 @@ impl NewtonReport {
             last_correction: self.last_correction,
             last_residual: self.last_residual,
             converged: self.converged,
+            pseudo_transient: None,
         }
     }
 }
@@ -266,7 +267,7 @@ impl<'a> Discrete<'a> {
     }
 
     /// Linearise everything at the current iterate and factor. Returns the residual max-norm.
-    fn linearize_all<S: OdeSystem, C: Conditions>(
+    pub(crate) fn linearize_all<S: OdeSystem, C: Conditions>(
         &mut self,
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
@@ -318,7 +319,7 @@ impl<'a> Discrete<'a> {
     }
 
     /// Solve for the correction of the current right-hand side; returns `(dz ++ dp, dw)`.
-    fn correction(&mut self) -> Result<(Vec<f64>, Vec<f64>), BvpError> {
+    pub(crate) fn correction(&mut self) -> Result<(Vec<f64>, Vec<f64>), BvpError> {
         self.fill_rhs();
         let mut d = std::mem::take(&mut self.rhs);
         match self.solver {
@@ -359,7 +360,7 @@ impl<'a> Discrete<'a> {
     }
 
     /// Residual-only refresh at the current iterate (after a trial step).
-    fn refresh<S: OdeSystem, C: Conditions>(
+    pub(crate) fn refresh<S: OdeSystem, C: Conditions>(
         &mut self,
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
@@ -372,7 +373,7 @@ impl<'a> Discrete<'a> {
 
     /// Scaled max-norm of a correction: `|d_i| / (atol + rtol * scale_i)`, where a state entry's
     /// scale is the largest magnitude of that entry over the mesh.
-    fn scaled_norm(&self, d: &[f64], atol: f64, rtol: f64) -> f64 {
+    pub(crate) fn scaled_norm(&self, d: &[f64], atol: f64, rtol: f64) -> f64 {
         let mstar = self.lay.mstar;
         let mut scale = vec![0.0f64; mstar];
         for (i, v) in self.z.iter().enumerate() {
@@ -389,7 +390,7 @@ impl<'a> Discrete<'a> {
         norm
     }
 
-    fn apply(&mut self, d: &[f64], dw: &[f64], lambda: f64) {
+    pub(crate) fn apply(&mut self, d: &[f64], dw: &[f64], lambda: f64) {
         let nz = self.z.len();
         for (a, b) in self.z.iter_mut().zip(&d[..nz]) {
             *a += lambda * b;

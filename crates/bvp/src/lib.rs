@@ -120,6 +120,7 @@ mod local;
 mod mesh;
 mod options;
 mod problem;
+mod pseudo_transient;
 mod solution;
 mod solver;
 mod sparse;
@@ -130,7 +131,7 @@ pub use conditions::{
     Term,
 };
 pub use continuation::{continuation, continuation_with};
-pub use diagnostics::{Diagnostics, NewtonAttempt};
+pub use diagnostics::{Diagnostics, NewtonAttempt, PseudoTransientRun};
 pub use error::{BvpError, Singularity};
 pub use mesh::Mesh;
 pub use options::{LinearSolver, SolverOptions};

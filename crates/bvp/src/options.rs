@@ -13,6 +13,7 @@ use crate::error::BvpError;
 /// | `max_newton` | 50 | Newton iterations per mesh |
 /// | `min_damping` | 1e-4 | Newton gives up on a mesh when its damping factor falls below this |
 /// | `newton_refinements` | 6 | how often a mesh on which Newton failed is halved and tried again |
+/// | `pseudo_transient_steps` | 200 | pseudo-time steps allowed when Newton fails on the start mesh and all its halvings (`0` disables the continuation) |
 /// | `max_mesh_iterations` | 40 | mesh selections |
 /// | `max_condition_estimate` | 1e14 | condition estimates (of the equilibrated system) above this are reported as a singular system |
 /// | `linear_solver` | `Banded` | how the condensed global system is factored |
@@ -53,6 +54,11 @@ pub struct SolverOptions {
     /// answer to a start too coarse for the nonlinearity).
     #[serde(default = "default_newton_refinements")]
     pub newton_refinements: usize,
+    /// Pseudo-time steps allowed on a mesh when damped Newton from the start fails on the start
+    /// mesh and on all its halvings (a nonlinear problem only; `0` disables it). See
+    /// [`PseudoTransientRun`](crate::PseudoTransientRun) for what the diagnostics record.
+    #[serde(default = "default_pseudo_transient_steps")]
+    pub pseudo_transient_steps: usize,
     /// Mesh selections allowed.
     pub max_mesh_iterations: usize,
     /// Condition estimates (1-norm, of the row-equilibrated condensed system) above this make
@@ -72,6 +78,10 @@ fn default_min_damping() -> f64 {
 
 fn default_newton_refinements() -> usize {
     6
+}
+
+fn default_pseudo_transient_steps() -> usize {
+    200
 }
 
 /// Factorization of the condensed global system.
@@ -96,6 +106,7 @@ impl Default for SolverOptions {
             max_newton: 50,
             min_damping: default_min_damping(),
             newton_refinements: default_newton_refinements(),
+            pseudo_transient_steps: default_pseudo_transient_steps(),
             max_mesh_iterations: 40,
             max_condition_estimate: 1e14,
             linear_solver: LinearSolver::Banded,
@@ -177,6 +188,14 @@ impl SolverOptions {
         Ok(self)
     }
 
+    /// Pseudo-time steps of the continuation that runs when Newton fails on the start mesh and
+    /// its halvings (`0` disables it; at most `100_000`).
+    pub fn with_pseudo_transient_steps(mut self, n: usize) -> Result<Self, BvpError> {
+        self.pseudo_transient_steps = n;
+        self.validate()?;
+        Ok(self)
+    }
+
     /// Mesh selections allowed (`>= 1`).
     pub fn with_max_mesh_iterations(mut self, n: usize) -> Result<Self, BvpError> {
         self.max_mesh_iterations = n;
@@ -247,6 +266,13 @@ impl SolverOptions {
         }
         if self.max_newton == 0 {
             return Err(invalid("max_newton", 0.0, ">= 1"));
+        }
+        if self.pseudo_transient_steps > 100_000 {
+            return Err(invalid(
+                "pseudo_transient_steps",
+                self.pseudo_transient_steps as f64,
+                "<= 100000",
+            ));
         }
         if self.max_mesh_iterations == 0 {
             return Err(invalid("max_mesh_iterations", 0.0, ">= 1"));
