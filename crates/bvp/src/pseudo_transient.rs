@@ -13,23 +13,36 @@
 //! at the collocation points, `u^old` being the previous iterate. The shift is the backward
 //! Euler step of the parabolic problem `u_t = (-1)^(m/2+1) (u^(m) - f)` (`u_t = u'' - f`,
 //! `u_t = -u'''' + f`), whose leading operator is dissipative, so that for small `dt` the
-//! shifted linearisation is dominated by the identity and the step is short and safe; as the
-//! residual falls `dt` grows by switched evolution relaxation (SER, Mulder and van Leer 1985:
-//! `dt_(n+1) = dt_n |F(u_(n-1))| / |F(u_n)|`) and the step becomes Newton's. The mass matrix
-//! `M = diag(s_i)` acts on the collocation equations of even-order components only (on their
-//! values, not their derivatives); odd-order components and the boundary, continuity and
-//! parameter rows are algebraic constraints, solved at every step: `M` is singular, the
-//! differential-algebraic form of the method (Coffey, Kelley and Keyes 2003). A step whose
-//! residual is non-finite or grows a hundredfold is rejected and retried with a tenth of the
-//! step. Whenever the residual has fallen tenfold since the last try, the iterate is handed to
-//! plain damped Newton on the unshifted equations ([`Discrete::newton`]), which then finishes
-//! the solve (or fails, and the continuation goes on from where it was).
+//! shifted linearisation is dominated by the identity and the step is short and safe; as `dt`
+//! grows the step becomes Newton's. The mass matrix `M = diag(s_i)` acts on the collocation
+//! equations of even-order components only (on their values, not their derivatives); odd-order
+//! components and the boundary, continuity and parameter rows are algebraic constraints, solved
+//! at every step: `M` is singular, the differential-algebraic form of the method (Coffey,
+//! Kelley and Keyes 2003).
+//!
+//! The step size follows the change of the solution, not the residual: the next step is
+//! `dt * clamp(0.2 / c, 0.2, 10)`, `c` the largest change of a shifted `u_i` at the mesh points
+//! over the step relative to the largest `|u_i|`, so that each step moves the solution by about
+//! a fifth of its size while it travels and `dt` grows tenfold per step once it settles.
+//! Switched evolution relaxation (SER, Mulder and van Leer 1985: `dt` times the ratio of
+//! successive residuals) was tried first and measured too slow or too bold: on Carrier's problem
+//! from zero the residual, a rate `u_t` there, stays near its start for the whole transient, so
+//! SER keeps `dt |F|` at its first value and the outcome depended on that value (solved with
+//! `dt_0 |F_0| = 0.1`, refused with 1 and 0.01 within 200 steps). The first step is
+//! `0.1 / |F(u_0)|` (max-norm). A step whose residual is non-finite, whose linear system is
+//! singular, or (after the first, which enforces the conditions) whose residual grows a
+//! hundredfold is rejected and retried with a tenth of the step. Whenever the residual has
+//! fallen tenfold since the last try, the iterate is handed to plain damped Newton on the
+//! unshifted equations ([`Discrete::newton`]), which then finishes the solve (or fails, and the
+//! continuation goes on from where it was). This is the strategy of Grcar's TWOPNT (time steps
+//! when Newton fails, then Newton again) in Kelley and Keyes's pseudo-transient form.
 //!
 //! References: C. T. Kelley and D. E. Keyes, Convergence analysis of pseudo-transient
 //! continuation, SIAM J. Numer. Anal. 35 (1998) 508-523; T. S. Coffey, C. T. Kelley and
 //! D. E. Keyes, Pseudotransient continuation and differential-algebraic equations, SIAM J.
 //! Sci. Comput. 25 (2003) 553-569; W. A. Mulder and B. van Leer, Experiments with implicit
-//! upwind methods for the Euler equations, J. Comput. Phys. 59 (1985) 232-246.
+//! upwind methods for the Euler equations, J. Comput. Phys. 59 (1985) 232-246; J. F. Grcar, The
+//! Twopnt program for boundary value problems, Sandia report SAND91-8230 (1992).
 //!
 //! It runs only for a nonlinear problem and only after plain Newton has failed, so a problem
 //! Newton solves costs what it did.
@@ -45,7 +58,11 @@ use crate::solution::Solution;
 use crate::solver::Setup;
 use crate::workspace::Workspace;
 
-/// A step whose residual grows by more than this factor is rejected.
+/// The first pseudo-time step times the starting residual (max-norm).
+const FIRST_STEP: f64 = 0.1;
+
+/// A step whose residual grows by more than this factor is rejected (not the first: from a
+/// start that violates the conditions, it enforces them in one step).
 const GROWTH_LIMIT: f64 = 100.0;
 
 /// The factor by which a rejected step is cut.
@@ -57,8 +74,35 @@ const MAX_CUTS: usize = 12;
 /// The residual must fall by this factor between two handoffs to Newton.
 const HANDOFF_DROP: f64 = 0.1;
 
-/// The largest growth of the step from one step to the next (SER's ratio, bounded).
+/// The largest growth of the step from one step to the next.
 const MAX_GROWTH: f64 = 10.0;
+
+/// The smallest factor of the step from one step to the next.
+const MIN_FACTOR: f64 = 0.2;
+
+/// The relative change of the solution per pseudo-time step the step size aims at.
+const CHANGE_TARGET: f64 = 0.2;
+
+/// Largest change of a shifted value `u_i` at the mesh points from `before` to `after`, relative
+/// to the largest `|u_i|` of both (plus `atol`).
+fn relative_change(
+    before: &[f64],
+    after: &[f64],
+    mstar: usize,
+    shifts: &[(usize, usize, f64)],
+    atol: f64,
+) -> f64 {
+    let mut worst: f64 = 0.0;
+    for &(_, off, _) in shifts {
+        let (mut scale, mut change) = (atol, 0.0f64);
+        for (b, a) in before.chunks(mstar).zip(after.chunks(mstar)) {
+            scale = scale.max(b[off].abs()).max(a[off].abs());
+            change = change.max((a[off] - b[off]).abs());
+        }
+        worst = worst.max(change / scale);
+    }
+    worst
+}
 
 /// The equations shifted by `s_i (u_i - u_i^old) / dt` on even-order components.
 struct Shifted<'a, S> {
@@ -248,8 +292,9 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
     if res == 0.0 {
         bail!(Ok(failed(&run, None)));
     }
-    // The first step: the reaction time scale of the residual at the start.
-    let mut dt = 1.0 / res;
+    // The first step: a tenth of the time in which the starting residual, as a rate, would
+    // change the solution by one unit.
+    let mut dt = FIRST_STEP / res;
     let mut handoff_at = res * HANDOFF_DROP;
     let mut cuts = 0;
     let mut last_newton: Option<NewtonAttempt> = None;
@@ -275,7 +320,7 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
                 d.residual(prob)
             });
         let new_res = match trial {
-            Ok(r) if r.is_finite() && r <= GROWTH_LIMIT * res => r,
+            Ok(r) if r.is_finite() && (run.steps == 0 || r <= GROWTH_LIMIT * res) => r,
             Ok(_) => f64::NAN,
             Err(e) if step_failure(&e) => f64::NAN,
             Err(e) => bail!(Err(e)),
@@ -292,8 +337,9 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
         }
         cuts = 0;
         run.steps += 1;
-        // SER, bounded.
-        dt *= (res / new_res).min(MAX_GROWTH);
+        // The step's relative change of the shifted values at the mesh points steers the next.
+        let change = relative_change(&saved.z, &d.z, lay.mstar, &shifts, opts.atol);
+        dt *= (CHANGE_TARGET / change).clamp(MIN_FACTOR, MAX_GROWTH);
         res = new_res;
         run.last_time_step = dt;
         run.last_residual = res;
