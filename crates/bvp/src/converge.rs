@@ -126,10 +126,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
     }
     // Plain Newton failed on every mesh from a cold start: pseudo-transient continuation on the
     // start mesh (not for a start from another mesh of this solve: its caller has a fallback).
-    if !setup.linear
-        && opts.pseudo_transient_steps > 0
-        && !matches!(source, Source::Discrete(_))
-    {
+    if !setup.linear && opts.pseudo_transient_steps > 0 && !matches!(source, Source::Discrete(_)) {
         match crate::pseudo_transient::solve(
             setup,
             start_mesh,
@@ -152,15 +149,22 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
             }
         }
     }
-    let last = tried.last().cloned().unwrap_or(NewtonAttempt {
-        intervals: mesh.intervals(),
-        iterations: 0,
-        smallest_damping: 1.0,
-        last_correction: f64::INFINITY,
-        last_residual: f64::INFINITY,
-        converged: false,
-        pseudo_transient: None,
-    });
+    // The figures of the last Newton run (not of a continuation that never handed over).
+    let last = tried
+        .iter()
+        .rev()
+        .find(|a| a.iterations > 0)
+        .or(tried.last())
+        .cloned()
+        .unwrap_or(NewtonAttempt {
+            intervals: mesh.intervals(),
+            iterations: 0,
+            smallest_damping: 1.0,
+            last_correction: f64::INFINITY,
+            last_residual: f64::INFINITY,
+            converged: false,
+            pseudo_transient: None,
+        });
     log.failures.extend(tried.iter().cloned());
     if all_non_finite {
         if let Some(e) = non_finite {

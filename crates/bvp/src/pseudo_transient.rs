@@ -127,7 +127,10 @@ impl<S: OdeSystem> OdeSystem for Shifted<'_, S> {
         self.inner.rhs(x, region, z, p, f);
         for &(i, off, s) in self.shifts {
             // `x` is a collocation point of the mesh of `old`, inside `region`.
-            let old = self.old.value_in_region(region, x, i, 0).unwrap_or(f64::NAN);
+            let old = self
+                .old
+                .value_in_region(region, x, i, 0)
+                .unwrap_or(f64::NAN);
             f[i] += s * self.inv_dt * (z[off] - old);
         }
     }
@@ -347,7 +350,13 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
             handoff_at = res * HANDOFF_DROP;
             run.handoffs += 1;
             let saved = Saved::of(&d);
-            let outcome = d.newton(prob, opts.atol, opts.rtol, opts.max_newton, opts.min_damping);
+            let outcome = d.newton(
+                prob,
+                opts.atol,
+                opts.rtol,
+                opts.max_newton,
+                opts.min_damping,
+            );
             match outcome {
                 Ok(report) => {
                     *newton_iterations += report.iterations;

@@ -141,8 +141,14 @@ fn newton_failing_on_the_coarse_start_retries_on_halved_meshes() {
         let failures = &sol.diagnostics().newton_failures;
         assert!(!failures.is_empty() && failures.iter().all(|a| !a.converged));
         assert_eq!(failures[0].intervals, 4);
-        // Without the retry the default start fails, and says what it tried.
-        let once = opts.clone().with_newton_refinements(0).unwrap();
+        // Without the retry (and the pseudo-transient continuation that follows a failed
+        // retry) the default start fails, and says what it tried.
+        let once = opts
+            .clone()
+            .with_newton_refinements(0)
+            .unwrap()
+            .with_pseudo_transient_steps(0)
+            .unwrap();
         match solve(&prob, &once) {
             Err(BvpError::NewtonDiverged { attempts, .. }) => {
                 assert_eq!(attempts.len(), 1);
@@ -160,8 +166,12 @@ fn newton_failing_on_the_coarse_start_retries_on_halved_meshes() {
                 unreachable!()
             };
             let sizes: Vec<usize> = attempts.iter().map(|a| a.intervals).collect();
-            assert_eq!(sizes, vec![4, 8, 16, 32]);
+            // The four meshes of plain Newton, then the continuation on the start mesh.
+            assert_eq!(sizes, vec![4, 8, 16, 32, 4]);
+            assert!(attempts[..4].iter().all(|a| a.pseudo_transient.is_none()));
+            assert!(attempts[4].pseudo_transient.is_some() && !attempts[4].converged);
             assert!(e.to_string().contains("32 subintervals: failed"));
+            assert!(e.to_string().contains("pseudo-transient continuation"));
         }
         other => panic!("expected NewtonDiverged, got {other:?}"),
     }
