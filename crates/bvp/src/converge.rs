@@ -63,7 +63,13 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
     // The user function's failure, if every attempt ended in one.
     let mut non_finite: Option<BvpError> = None;
     let mut all_non_finite = true;
-    let start_mesh = mesh.clone();
+    // Plain Newton failing on every mesh from a cold start is followed by pseudo-transient
+    // continuation on the start mesh (not for a start from another mesh of this solve: its
+    // caller has a fallback).
+    let globalise = !setup.linear
+        && opts.pseudo_transient_steps > 0
+        && !matches!(source, Source::Discrete(_));
+    let start_mesh = globalise.then(|| mesh.clone());
     for attempt in 0..=refinements {
         let mut d = Discrete::new(
             &setup.lay,
@@ -124,9 +130,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
         }
         mesh = next;
     }
-    // Plain Newton failed on every mesh from a cold start: pseudo-transient continuation on the
-    // start mesh (not for a start from another mesh of this solve: its caller has a fallback).
-    if !setup.linear && opts.pseudo_transient_steps > 0 && !matches!(source, Source::Discrete(_)) {
+    if let Some(start_mesh) = start_mesh {
         match crate::pseudo_transient::solve(
             setup,
             start_mesh,

@@ -219,7 +219,9 @@ fn shifts(orders: &[usize], offsets: &[usize]) -> Vec<(usize, usize, f64)> {
         .collect()
 }
 
-/// Pseudo-transient continuation on `mesh` from `source`, then Newton. `Ok((d, attempt))` when
+/// Pseudo-transient continuation on `mesh` from `source`, then Newton. Its steps (accepted and
+/// rejected, each a linearisation) and the Newton iterations of its handoffs are added to
+/// `newton_iterations`. `Ok((d, attempt))` when
 /// Newton converged from an iterate of the continuation (the attempt records both);
 /// `Err(Ok(attempt))` when it did not within [`SolverOptions::pseudo_transient_steps`] steps;
 /// `Err(Err(e))` for a failure that no step cures (a singular linearisation at the start, a
@@ -362,6 +364,7 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
                     *newton_iterations += report.iterations;
                     let mut attempt = report.attempt(intervals);
                     if report.converged {
+                        *newton_iterations += run.steps + run.rejected;
                         attempt.pseudo_transient = Some(run);
                         return Ok((d, attempt));
                     }
@@ -373,5 +376,6 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
             }
         }
     }
+    *newton_iterations += run.steps + run.rejected;
     bail!(Ok(failed(&run, last_newton)))
 }

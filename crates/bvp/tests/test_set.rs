@@ -29,7 +29,7 @@ use test_set::reference::{bratu_theta, erf, Troesch};
 
 /// Runs solved within tolerance today (of 2 tolerances x the cases of `problems::all`). Raise it
 /// when the solver solves more; never lower it.
-const SOLVED_FLOOR: usize = 85;
+const SOLVED_FLOOR: usize = 96;
 
 /// `(family, parameter, tol)` of the `Ok` answers whose dense error exceeds the tolerance today:
 /// silent wrong answers (issue 9, section 1), listed so that the suite shows them and fails on
