@@ -66,9 +66,8 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
     // Plain Newton failing on every mesh from a cold start is followed by pseudo-transient
     // continuation on the start mesh (not for a start from another mesh of this solve: its
     // caller has a fallback).
-    let globalise = !setup.linear
-        && opts.pseudo_transient_steps > 0
-        && !matches!(source, Source::Discrete(_));
+    let globalise =
+        !setup.linear && opts.pseudo_transient_steps > 0 && !matches!(source, Source::Discrete(_));
     let start_mesh = globalise.then(|| mesh.clone());
     for attempt in 0..=refinements {
         let mut d = Discrete::new(

@@ -23,7 +23,10 @@
 //! analysis is reused across Newton steps on a mesh). The band system is row-equilibrated (powers
 //! of two) before factoring. Newton is damped with Deuflhard's affine-invariant monotonicity
 //! test; when it fails on a mesh, the mesh is halved and Newton restarted
-//! ([`SolverOptions::newton_refinements`]); a problem declared linear is solved in one step.
+//! ([`SolverOptions::newton_refinements`]); when it fails on all of them from a cold start, a
+//! nonlinear problem is marched in pseudo time on the start mesh until Newton converges from
+//! the iterate (pseudo-transient continuation, [`SolverOptions::pseudo_transient_steps`]); a
+//! problem declared linear is solved in one step.
 //!
 //! The error is estimated by mesh halving, per component and derivative (or only those in
 //! [`SolverOptions::controlled`]): the theoretical order `min(k + m_i - j, 2k)` is used only once
