@@ -74,6 +74,10 @@ const MAX_CUTS: usize = 12;
 /// The residual must fall by this factor between two handoffs to Newton.
 const HANDOFF_DROP: f64 = 0.1;
 
+/// A step that changes the solution by less than this times the tolerance ends the
+/// continuation (after a last handoff to Newton).
+const SETTLED: f64 = 0.1;
+
 /// The largest growth of the step from one step to the next.
 const MAX_GROWTH: f64 = 10.0;
 
@@ -348,7 +352,11 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
         res = new_res;
         run.last_time_step = dt;
         run.last_residual = res;
-        if res <= handoff_at {
+        // Settled: the step moved the solution by less than a tenth of the tolerance. The
+        // continuation is at its fixed point (where its step is Newton's); one more handoff
+        // decides.
+        let settled = change <= SETTLED * opts.rtol.max(opts.atol);
+        if res <= handoff_at || settled {
             handoff_at = res * HANDOFF_DROP;
             run.handoffs += 1;
             let saved = Saved::of(&d);
@@ -373,6 +381,9 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
                 }
                 Err(e) if step_failure(&e) => saved.restore(&mut d),
                 Err(e) => bail!(Err(e)),
+            }
+            if settled {
+                break;
             }
         }
     }
