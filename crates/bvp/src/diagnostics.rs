@@ -137,7 +137,10 @@ pub struct Diagnostics {
     /// Estimated rounding error relative to the solution's scale:
     /// `condition_estimate * eps * safety` (the tolerance must not be below it).
     pub attainable_accuracy: f64,
-    /// Newton runs that failed and made the solve halve its mesh (empty when none did).
+    /// Newton runs that failed and made the solve halve its mesh (empty when none did) and, when
+    /// they failed on the start mesh and all its halvings and the pseudo-transient continuation
+    /// then solved, the run that converged from its iterate (`converged`, with its
+    /// [`pseudo_transient`](NewtonAttempt::pseudo_transient) record).
     pub newton_failures: Vec<NewtonAttempt>,
     /// Wall time of the whole solve.
     pub solve_seconds: f64,
@@ -165,12 +168,16 @@ impl fmt::Display for Diagnostics {
             self.residual,
             self.solve_seconds * 1e6
         )?;
-        if !self.newton_failures.is_empty() {
-            write!(
-                f,
-                "; Newton failed on {} coarser meshes first",
-                self.newton_failures.len()
-            )?;
+        let failed = self.newton_failures.iter().filter(|a| !a.converged).count();
+        if failed > 0 {
+            write!(f, "; Newton failed on {failed} meshes first")?;
+        }
+        if let Some(run) = self
+            .newton_failures
+            .iter()
+            .find_map(|a| a.pseudo_transient.as_ref().filter(|_| a.converged))
+        {
+            write!(f, "; then solved after {run}")?;
         }
         Ok(())
     }

@@ -96,7 +96,11 @@ fn the_mixed_order_system_is_solved_from_zero_to_the_tolerance_off_the_mesh() {
             let run = last.pseudo_transient.as_ref().unwrap();
             assert!(run.steps >= 1 && run.handoffs >= 1, "{run}");
             assert!(run.last_residual < run.start_residual, "{run}");
-            assert!(sol.diagnostics().to_string().contains("k = 5"));
+            let line = sol.diagnostics().to_string();
+            assert!(
+                line.contains("Newton failed on 7 meshes first; then solved after pseudo-transient continuation"),
+                "{line}"
+            );
         }
     }
 }
