@@ -14,7 +14,8 @@
 //! Euler step of the parabolic problem `u_t = (-1)^(m/2+1) (u^(m) - f)` (`u_t = u'' - f`,
 //! `u_t = -u'''' + f`), whose leading operator is dissipative, so that for small `dt` the
 //! shifted linearisation is dominated by the identity and the step is short and safe; as `dt`
-//! grows the step becomes Newton's. The mass matrix `M = diag(s_i)` acts on the collocation
+//! grows the step becomes Newton's (the sign matters: with `s = +1` for `m = 4` the
+//! fourth-order problem of `tests/pseudo_transient.rs` blows up and is refused). The mass matrix `M = diag(s_i)` acts on the collocation
 //! equations of even-order components only (on their values, not their derivatives); odd-order
 //! components and the boundary, continuity and parameter rows are algebraic constraints, solved
 //! at every step: `M` is singular, the differential-algebraic form of the method (Coffey,

@@ -218,3 +218,61 @@ fn the_option_is_validated_and_old_json_still_parses() {
     let attempt: NewtonAttempt = serde_json::from_str(old).unwrap();
     assert!(attempt.pseudo_transient.is_none() && attempt.intervals == 4);
 }
+
+#[test]
+fn a_fourth_order_problem_is_solved_from_zero_with_the_negative_shift() {
+    // eps u'''' = -4 u^3 + g (manufactured), u = 20 (e^{-x/d} + x), d = eps^(1/4), u and u''
+    // given at both ends: the pseudo-time flow is u_t = -u'''' + f (s = -1 for m = 4). From
+    // zero, Newton fails on every mesh.
+    let (eps, amp) = (1e-4f64, 20.0);
+    let d = eps.sqrt().sqrt();
+    let exact = move |x: f64| {
+        let e = (-x / d).exp();
+        [
+            amp * (e + x),
+            amp * (1.0 - e / d),
+            amp * e / (d * d),
+            -amp * e / (d * d * d),
+        ]
+    };
+    let g = move |x: f64| {
+        let u = exact(x)[0];
+        eps * amp * (-x / d).exp() / d.powi(4) + 4.0 * u * u * u
+    };
+    let sys = FnSystem::new(vec![4], move |x, z: &[f64], _p: &[f64], f: &mut [f64]| {
+        f[0] = (g(x) - 4.0 * z[0] * z[0] * z[0]) / eps
+    })
+    .with_jacobian(
+        move |_x, _r, z: &[f64], _p: &[f64], j: &mut [f64], _: &mut [f64]| {
+            j[0] = -12.0 * z[0] * z[0] / eps
+        },
+    );
+    let (a, b) = (exact(0.0), exact(1.0));
+    let bc = LinearConditions::new()
+        .dirichlet(Endpoint::start(0), 0, a[0])
+        .dirichlet(Endpoint::end(0), 0, b[0])
+        .derivative(Endpoint::start(0), 0, 2, a[2])
+        .derivative(Endpoint::end(0), 0, 2, b[2]);
+    let prob = Problem::new(sys, bc, Domain::interval(0.0, 1.0).unwrap()).unwrap();
+    let opts = SolverOptions::default().with_tolerance(1e-6).unwrap();
+    let sol = solve(&prob, &opts).unwrap_or_else(|e| panic!("{e}"));
+    let mut worst: f64 = 0.0;
+    for i in 0..997 {
+        let x = (i as f64 + 0.381_966) / 997.0;
+        for (j, e) in exact(x).into_iter().enumerate() {
+            let got = sol.value(x, 0, j).unwrap();
+            worst = worst.max((got - e).abs() / (opts.atol + opts.rtol * e.abs()));
+        }
+    }
+    assert!(worst <= 1.0, "error {worst} times the tolerance");
+    assert!(sol
+        .diagnostics()
+        .newton_failures
+        .iter()
+        .any(|a| a.converged && a.pseudo_transient.is_some()));
+    let without = opts.with_pseudo_transient_steps(0).unwrap();
+    assert!(matches!(
+        solve(&prob, &without),
+        Err(BvpError::NewtonDiverged { .. })
+    ));
+}
