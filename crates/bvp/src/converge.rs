@@ -45,6 +45,9 @@ pub(crate) struct NewtonLog {
     pub failures: Vec<NewtonAttempt>,
     pub meshes: usize,
     pub solved: usize,
+    /// Whether the pseudo-transient continuation has solved a mesh of this solve: the problem
+    /// needs it from a cold start, so a later cold start goes to it directly.
+    pub globalised: bool,
 }
 
 /// Solve on `mesh` from `source`, halving the mesh up to `refinements` times when Newton fails.
@@ -69,7 +72,16 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
     let globalise =
         !setup.linear && opts.pseudo_transient_steps > 0 && !matches!(source, Source::Discrete(_));
     let start_mesh = globalise.then(|| mesh.clone());
-    for attempt in 0..=refinements {
+    // A restart from the cold source (Newton failed on the halving of a mesh it converged on)
+    // of a problem that needed the continuation: straight to it, not through the halvings
+    // that failed before (measured: the Allen-Cahn front at eps = 1e-3, tol 1e-9, spent 0.66 s
+    // of its 1.1 s refusal in such a chain, 128 to 8192 subintervals).
+    let plain = if globalise && log.globalised {
+        0
+    } else {
+        refinements + 1
+    };
+    for attempt in 0..plain {
         let mut d = Discrete::new(
             &setup.lay,
             mesh.clone(),
@@ -139,6 +151,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
             &mut log.iterations,
         ) {
             Ok((d, attempt)) => {
+                log.globalised = true;
                 log.meshes += 1;
                 log.solved += d.mesh.intervals();
                 log.failures.append(&mut tried);
