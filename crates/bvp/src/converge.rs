@@ -1,6 +1,9 @@
 //! Newton on one mesh, from a first iterate transferred from wherever the solve stands; when
 //! Newton fails, the mesh is halved and Newton restarted from the same source (COLNEW's answer to
 //! a start too coarse for the nonlinearity), up to [`SolverOptions::newton_refinements`] times.
+//! When every halving fails from a cold start (zero, a guess, a previous solution), a nonlinear
+//! problem goes to pseudo-transient continuation on the start mesh ([`crate::pseudo_transient`]);
+//! once that has solved a mesh of the solve, later cold restarts go to it directly.
 //!
 //! [`SolverOptions::newton_refinements`]: crate::SolverOptions::newton_refinements
 
