@@ -1,6 +1,9 @@
 //! Newton on one mesh, from a first iterate transferred from wherever the solve stands; when
 //! Newton fails, the mesh is halved and Newton restarted from the same source (COLNEW's answer to
 //! a start too coarse for the nonlinearity), up to [`SolverOptions::newton_refinements`] times.
+//! When every halving fails from a cold start (zero, a guess, a previous solution), a nonlinear
+//! problem goes to pseudo-transient continuation on the start mesh ([`crate::pseudo_transient`]);
+//! once that has solved a mesh of the solve, later cold restarts go to it directly.
 //!
 //! [`SolverOptions::newton_refinements`]: crate::SolverOptions::newton_refinements
 
@@ -45,6 +48,9 @@ pub(crate) struct NewtonLog {
     pub failures: Vec<NewtonAttempt>,
     pub meshes: usize,
     pub solved: usize,
+    /// Whether the pseudo-transient continuation has solved a mesh of this solve: the problem
+    /// needs it from a cold start, so a later cold start goes to it directly.
+    pub globalised: bool,
 }
 
 /// Solve on `mesh` from `source`, halving the mesh up to `refinements` times when Newton fails.
@@ -63,7 +69,22 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
     // The user function's failure, if every attempt ended in one.
     let mut non_finite: Option<BvpError> = None;
     let mut all_non_finite = true;
-    for attempt in 0..=refinements {
+    // Plain Newton failing on every mesh from a cold start is followed by pseudo-transient
+    // continuation on the start mesh (not for a start from another mesh of this solve: its
+    // caller has a fallback).
+    let globalise =
+        !setup.linear && opts.pseudo_transient_steps > 0 && !matches!(source, Source::Discrete(_));
+    let start_mesh = globalise.then(|| mesh.clone());
+    // A restart from the cold source (Newton failed on the halving of a mesh it converged on)
+    // of a problem that needed the continuation: straight to it, not through the halvings
+    // that failed before (measured: the Allen-Cahn front at eps = 1e-3, tol 1e-9, spent 0.66 s
+    // of its 1.1 s refusal in such a chain, 128 to 8192 subintervals).
+    let plain = if globalise && log.globalised {
+        0
+    } else {
+        refinements + 1
+    };
+    for attempt in 0..plain {
         let mut d = Discrete::new(
             &setup.lay,
             mesh.clone(),
@@ -107,6 +128,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
                     last_correction: f64::INFINITY,
                     last_residual: f64::INFINITY,
                     converged: false,
+                    pseudo_transient: None,
                 });
                 non_finite = Some(e);
             }
@@ -122,14 +144,46 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
         }
         mesh = next;
     }
-    let last = tried.last().cloned().unwrap_or(NewtonAttempt {
-        intervals: mesh.intervals(),
-        iterations: 0,
-        smallest_damping: 1.0,
-        last_correction: f64::INFINITY,
-        last_residual: f64::INFINITY,
-        converged: false,
-    });
+    if let Some(start_mesh) = start_mesh {
+        match crate::pseudo_transient::solve(
+            setup,
+            start_mesh,
+            params,
+            source,
+            ws,
+            &mut log.iterations,
+        ) {
+            Ok((d, attempt)) => {
+                log.globalised = true;
+                log.meshes += 1;
+                log.solved += d.mesh.intervals();
+                log.failures.append(&mut tried);
+                log.failures.push(attempt);
+                return Ok(d);
+            }
+            Err(Ok(attempt)) => tried.push(attempt),
+            Err(Err(e)) => {
+                log.failures.append(&mut tried);
+                return Err(e);
+            }
+        }
+    }
+    // The figures of the last Newton run (not of a continuation that never handed over).
+    let last = tried
+        .iter()
+        .rev()
+        .find(|a| a.iterations > 0)
+        .or(tried.last())
+        .cloned()
+        .unwrap_or(NewtonAttempt {
+            intervals: mesh.intervals(),
+            iterations: 0,
+            smallest_damping: 1.0,
+            last_correction: f64::INFINITY,
+            last_residual: f64::INFINITY,
+            converged: false,
+            pseudo_transient: None,
+        });
     log.failures.extend(tried.iter().cloned());
     if all_non_finite {
         if let Some(e) = non_finite {
@@ -166,7 +220,7 @@ pub(crate) fn placeholder_diagnostics<S, C>(setup: &Setup<'_, S, C>) -> Diagnost
 }
 
 /// First iterate on `d` from `source`.
-fn initialize<S: OdeSystem, C: Conditions>(
+pub(crate) fn initialize<S: OdeSystem, C: Conditions>(
     d: &mut Discrete<'_>,
     setup: &Setup<'_, S, C>,
     source: Source<'_, '_>,
