@@ -76,7 +76,7 @@ impl Discrete<'_> {
             band.add_band(row, col, 1.0);
             band.add_border(row, np + l, -1.0);
         }
-        for (q, b) in self.blocks.iter().enumerate() {
+        for (q, b) in self.blocks[..self.intervals.len()].iter().enumerate() {
             let st = self.intervals[q].state;
             for r in 0..mstar {
                 let row = band.push_row(st);
@@ -156,7 +156,7 @@ impl Discrete<'_> {
                 }
             }
         }
-        for b in &self.blocks {
+        for b in &self.blocks[..self.intervals.len()] {
             for r in 0..mstar {
                 for c in 0..mstar {
                     vals[e] = -b.gamma[r * mstar + c];

@@ -78,11 +78,12 @@ pub(crate) struct Discrete<'a> {
     pub z: Vec<f64>,
     pub w: Vec<f64>,
     pub p: Vec<f64>,
+    /// One block per subinterval, then the spare's surplus blocks, kept with their buffers
+    /// (only the first `intervals.len()` are this mesh's): dropping them made every solve
+    /// return its largest buffers to the allocator and fault fresh pages in again (45% of the
+    /// half-ring bench's time in the kernel), and moving them aside cost a copy of the surplus
+    /// per mesh.
     pub(crate) blocks: Vec<LocalBlock>,
-    /// Blocks of the spare beyond this mesh's subintervals, kept (with their buffers) for the
-    /// spare: dropping them made every solve return its largest buffers to the allocator and
-    /// fault fresh pages in again (45% of the half-ring bench's time in the kernel).
-    parked: Vec<LocalBlock>,
     /// The collocation and continuity residual of the current iterate, left by the rounding
     /// probe for the diagnostics.
     probe_residual: Option<f64>,
@@ -139,12 +140,9 @@ impl<'a> Discrete<'a> {
             mut z,
             mut w,
         } = spare;
-        let parked = if blocks.len() > nint {
-            blocks.split_off(nint)
-        } else {
+        if blocks.len() < nint {
             blocks.resize_with(nint, LocalBlock::default);
-            Vec::new()
-        };
+        }
         z.clear();
         z.resize(state, 0.0);
         w.clear();
@@ -158,7 +156,6 @@ impl<'a> Discrete<'a> {
             w,
             p,
             blocks,
-            parked,
             probe_residual: None,
             scratch,
             solver,
@@ -199,8 +196,7 @@ impl<'a> Discrete<'a> {
     }
 
     /// Give back the buffers for reuse.
-    pub fn into_spare(mut self) -> Spare {
-        self.blocks.append(&mut self.parked);
+    pub fn into_spare(self) -> Spare {
         Spare {
             blocks: self.blocks,
             band: self.band,
@@ -400,7 +396,7 @@ impl<'a> Discrete<'a> {
         if self.solver == LinearSolver::Banded {
             self.rhs.resize(self.rhs.len() + self.links.len(), 0.0);
         }
-        for b in &self.blocks {
+        for b in &self.blocks[..self.intervals.len()] {
             self.rhs.extend_from_slice(&b.crhs);
         }
     }
