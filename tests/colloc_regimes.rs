@@ -350,3 +350,35 @@ fn at_resonances_past_critical_the_ring_methods_give_typed_errors() {
     }
     assert!(tested >= 2, "resonances found: {tested}");
 }
+
+#[test]
+fn a_tolerance_below_the_rounding_floor_is_refused_before_the_mesh_limit() {
+    // Eq. 6 on two regions at k = 4, tol 1e-12 (atol 5e-15 near the zeros of z): mesh
+    // selection stalls at about the tolerance while the rounding floor is several times above
+    // it. The solve must end with the floor, not run to the 20 000-subinterval limit.
+    let c = Coefficients::new(&paper(400.0));
+    let opts = CollocationOptions {
+        tol: 1e-12,
+        k: 4,
+        ..on(Geometry::TwoRegion)
+    };
+    match solve(&c, form(Method::CollocRing), &opts) {
+        Err(FormulationError::Solver {
+            source:
+                bvp::BvpError::Unattainable {
+                    requested,
+                    attainable,
+                    intervals,
+                    ..
+                },
+            ..
+        }) => {
+            assert!(
+                attainable > requested,
+                "{attainable:e} against {requested:e}"
+            );
+            assert!(intervals < 5000, "refused only on {intervals} subintervals");
+        }
+        other => panic!("expected Unattainable, got {other:?}"),
+    }
+}

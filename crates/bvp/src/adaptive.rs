@@ -35,6 +35,10 @@ const IDLE_PASSES: usize = 4;
 /// See [`IDLE_PASSES`].
 const IDLE_RATIO: f64 = 100.0;
 
+/// Passes without a new best error (within [`IDLE_RATIO`] of the tolerance) after which each
+/// further pass checks the rounding floor ([`checks::stalled`]).
+const STALLED_FLOOR_PASSES: usize = 2;
+
 /// The best solution reached, for [`BvpError::MeshLimit`].
 struct Best {
     ratio: f64,
@@ -223,6 +227,14 @@ pub(crate) fn run<S: OdeSystem, C: Conditions>(
                     // selection is running away.
                     best.stalled += 1;
                 }
+            }
+        }
+
+        if best.idle >= STALLED_FLOOR_PASSES {
+            if let Err(e) = checks::stalled(&setup.problem.system, &mut fine, &est) {
+                ws.give_spare(coarse.into_spare());
+                ws.give_spare(fine.into_spare());
+                return Err(e);
             }
         }
 

@@ -150,6 +150,32 @@ pub(crate) fn refining(opts: &SolverOptions, fine: &mut Discrete<'_>) -> Result<
     bounded(opts, fine, cond)
 }
 
+/// When mesh selection has stalled near the tolerance (passes without a new best error): a
+/// tolerance below the rounding floor, which refining does not lower, is refused rather than
+/// chased to the mesh limit (a soft ring asked for `atol = 5e-15` ran to 20 000 subintervals
+/// with its best error estimate at 1.07 of the tolerance). Not applied on every refining pass:
+/// on meshes that do not yet resolve a layer the floor can exceed a tolerance that the final
+/// mesh meets (Troesch's problem at `lambda = 20`, tol 1e-9, on 732 subintervals).
+pub(crate) fn stalled<S: OdeSystem>(
+    sys: &S,
+    fine: &mut Discrete<'_>,
+    est: &Estimate,
+) -> Result<(), BvpError> {
+    let cond = fine.condition_estimate();
+    let change = fine.rounding_probe(sys)?;
+    let floor: Vec<f64> = change.iter().map(|c| ROUNDING_SAFETY * c).collect();
+    let (worst, requested, attainable) = est.floor_ratio(&floor);
+    if worst > 1.0 {
+        return Err(BvpError::Unattainable {
+            requested,
+            attainable,
+            condition_estimate: cond,
+            intervals: fine.mesh.intervals(),
+        });
+    }
+    Ok(())
+}
+
 fn bounded(opts: &SolverOptions, d: &Discrete<'_>, cond: f64) -> Result<(), BvpError> {
     if cond.is_nan() || cond > opts.max_condition_estimate {
         return Err(BvpError::SingularSystem {
