@@ -248,15 +248,24 @@ fn max_error(sol: &Solution, c: &Case, comp: usize) -> f64 {
     worst / scale
 }
 
-fn work_precision(cr: &mut Criterion) {
-    let case = reference();
-    let sixth = sixth_problem(&case);
-    let coupled = coupled_problem(&case);
-    let mut group = cr.benchmark_group("half_ring");
+/// A benchmark group with the short sampling every group of this bench uses.
+fn short_group<'a>(
+    cr: &'a mut Criterion,
+    name: &str,
+) -> criterion::BenchmarkGroup<'a, criterion::measurement::WallTime> {
+    let mut group = cr.benchmark_group(name);
     group
         .sample_size(20)
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_millis(900));
+    group
+}
+
+fn work_precision(cr: &mut Criterion) {
+    let case = reference();
+    let sixth = sixth_problem(&case);
+    let coupled = coupled_problem(&case);
+    let mut group = short_group(cr, "half_ring");
     let mut ws = Workspace::new();
     let start = Start::default();
     for k in 3..=7 {
@@ -308,11 +317,7 @@ fn start_meshes(cr: &mut Criterion) {
     let case = reference();
     let sixth = sixth_problem(&case);
     let coupled = coupled_problem(&case);
-    let mut group = cr.benchmark_group("start_mesh");
-    group
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_millis(900));
+    let mut group = short_group(cr, "start_mesh");
     let mut ws = Workspace::new();
     let start = Start::default();
     for k in [6, 7] {
@@ -355,11 +360,7 @@ fn start_meshes(cr: &mut Criterion) {
 fn fresh_workspace(cr: &mut Criterion) {
     let case = reference();
     let coupled = coupled_problem(&case);
-    let mut group = cr.benchmark_group("fresh_workspace");
-    group
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_millis(900));
+    let mut group = short_group(cr, "fresh_workspace");
     let opts = options(7, 1e-10, case.pstar);
     group.bench_function("coupled_k7_1e-10_solve", |b| {
         b.iter(|| solve(&coupled, &opts).expect("solve"))
@@ -379,12 +380,8 @@ fn dense_eval(cr: &mut Criterion) {
         .copied()
         .filter(|t| (0.0..=std::f64::consts::PI).contains(t))
         .collect();
-    let mut group = cr.benchmark_group("dense_eval");
-    group
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_millis(900))
-        .throughput(criterion::Throughput::Elements(thetas.len() as u64));
+    let mut group = short_group(cr, "dense_eval");
+    group.throughput(criterion::Throughput::Elements(thetas.len() as u64));
     group.bench_function("eq6_z", |b| {
         b.iter(|| {
             thetas
@@ -409,11 +406,7 @@ fn dense_eval(cr: &mut Criterion) {
 fn linear_solvers(cr: &mut Criterion) {
     let case = reference();
     let sixth = sixth_problem(&case);
-    let mut group = cr.benchmark_group("linear_solver");
-    group
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_millis(900));
+    let mut group = short_group(cr, "linear_solver");
     for solver in [LinearSolver::Banded, LinearSolver::SparseLu] {
         let opts = SolverOptions {
             linear_solver: solver,

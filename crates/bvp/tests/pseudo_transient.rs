@@ -4,49 +4,10 @@
 //! (refused, as before it existed); a problem with no solution (a typed error that records the
 //! continuation); old JSON without its fields.
 
-use bvp::*;
+mod common;
 
-/// The nonlinear mixed-order `(2, 1)` system of the test set: `eps u'' = u v + g1`,
-/// `v' = -u + g2`, with `u = e^{-x/d} + x`, `v = 1 + x^2`, `d = sqrt(eps)`; `u(0)`, `u(1)`, `v(0)`
-/// given. From zero, Newton fails on every mesh (the start is outside its basin).
-fn mixed_order(
-    eps: f64,
-) -> (
-    Problem<impl OdeSystem, LinearConditions>,
-    impl Fn(f64) -> [f64; 3],
-) {
-    let d = eps.sqrt();
-    let exact = move |x: f64| {
-        let e = (-x / d).exp();
-        [e + x, 1.0 - e / d, 1.0 + x * x]
-    };
-    let g1 = move |x: f64| {
-        let s = exact(x);
-        (-x / d).exp() - s[0] * s[2]
-    };
-    let g2 = move |x: f64| 2.0 * x + exact(x)[0];
-    let sys = FnSystem::new(
-        vec![2, 1],
-        move |x, z: &[f64], _p: &[f64], f: &mut [f64]| {
-            f[0] = (z[0] * z[2] + g1(x)) / eps;
-            f[1] = -z[0] + g2(x);
-        },
-    )
-    .with_jacobian(
-        move |_x, _r, z: &[f64], _p: &[f64], j: &mut [f64], _: &mut [f64]| {
-            j[0] = z[2] / eps;
-            j[2] = z[0] / eps;
-            j[3] = -1.0;
-        },
-    );
-    let (a, b) = (exact(0.0), exact(1.0));
-    let bc = LinearConditions::new()
-        .dirichlet(Endpoint::start(0), 0, a[0])
-        .dirichlet(Endpoint::end(0), 0, b[0])
-        .dirichlet(Endpoint::start(0), 1, a[2]);
-    let prob = Problem::new(sys, bc, Domain::interval(0.0, 1.0).unwrap()).unwrap();
-    (prob, exact)
-}
+use bvp::*;
+use common::mixed_order_system as mixed_order;
 
 /// Worst `|e| / (atol + rtol |u|)` over the state entries `u, u', v` on 997 points that are
 /// not mesh points, plus a geometric cluster into the layer at 0.

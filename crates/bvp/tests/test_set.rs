@@ -14,6 +14,8 @@
 //! --nocapture`. `benches/peers/test_set_scipy.py` runs the same problems with scipy's
 //! `solve_bvp`; `crates/bvp/TESTSET.md` records both counts.
 
+mod common;
+
 mod test_set {
     pub mod linear;
     pub mod nonlinear;

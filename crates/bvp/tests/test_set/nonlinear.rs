@@ -9,41 +9,12 @@ use super::reference::{bratu_state, bratu_theta, carrier_verified, Troesch};
 /// A nonlinear mixed-order `(2, 1)` system (manufactured): `eps u'' = u v + g1`, `v' = -u + g2`
 /// with `u = e^{-x/d} + x`, `v = 1 + x^2`, `d = sqrt(eps)`; `u(0)`, `u(1)`, `v(0)` given.
 pub fn mixed_order_system(eps: f64) -> Case {
-    let d = eps.sqrt();
-    let exact = move |x: f64| {
-        let e = (-x / d).exp();
-        vec![e + x, 1.0 - e / d, 1.0 + x * x]
-    };
-    let g1 = move |x: f64| {
-        let s = exact(x);
-        (-x / d).exp() - s[0] * s[2]
-    };
-    let g2 = move |x: f64| 2.0 * x + exact(x)[0];
-    let sys = FnSystem::new(
-        vec![2, 1],
-        move |x, z: &[f64], _p: &[f64], f: &mut [f64]| {
-            f[0] = (z[0] * z[2] + g1(x)) / eps;
-            f[1] = -z[0] + g2(x);
-        },
-    )
-    .with_jacobian(
-        move |_x, _r, z: &[f64], _p: &[f64], j: &mut [f64], _: &mut [f64]| {
-            // rows: f0, f1; columns: u, u', v.
-            j[0] = z[2] / eps;
-            j[2] = z[0] / eps;
-            j[3] = -1.0;
-        },
-    );
-    let (a, b) = (exact(0.0), exact(1.0));
-    let bc = LinearConditions::new()
-        .dirichlet(Endpoint::start(0), 0, a[0])
-        .dirichlet(Endpoint::end(0), 0, b[0])
-        .dirichlet(Endpoint::start(0), 1, a[2]);
+    let (problem, exact) = crate::common::mixed_order_system(eps);
     Case {
         family: "(2,1) system eps u'' = uv + g, v' = -u + g",
         parameter: eps,
-        solve: solve_with(Problem::new(sys, bc, Domain::interval(0.0, 1.0).unwrap()).unwrap()),
-        reference: on_grid(0.0, 1.0, vec![0.0], exact),
+        solve: solve_with(problem),
+        reference: on_grid(0.0, 1.0, vec![0.0], move |x| exact(x).to_vec()),
     }
 }
 
