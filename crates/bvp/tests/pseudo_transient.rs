@@ -37,7 +37,7 @@ fn the_mixed_order_system_is_solved_from_zero_to_the_tolerance_off_the_mesh() {
         for tol in [1e-6, 1e-9] {
             let opts = SolverOptions::default().with_tolerance(tol).unwrap();
             let sol = solve(&prob, &opts).unwrap_or_else(|e| panic!("eps {eps}, tol {tol}: {e}"));
-            let worst = scaled_error(&sol, &opts, &exact);
+            let worst = scaled_error(&sol, &opts, exact);
             assert!(
                 worst <= 1.0,
                 "eps {eps}, tol {tol}: error {worst} times the tolerance"
