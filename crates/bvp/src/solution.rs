@@ -28,7 +28,8 @@ pub struct Solution {
     /// `cumulative[q * n + i]`: integral of `u_i` from the start of subinterval `q`'s region to
     /// the left end of `q` (exact), so that an integral costs one subinterval's work.
     cumulative: Vec<f64>,
-    /// Chebyshev series per subinterval ([`crate::dense`]), built on the first evaluation that is not at a mesh point (values and integrals at mesh points come from the states).
+    /// Chebyshev series per subinterval ([`crate::dense`]), built on the first evaluation that
+    /// is not at a mesh point (values and integrals at mesh points come from the states).
     series: std::sync::OnceLock<Vec<f64>>,
 }
 
