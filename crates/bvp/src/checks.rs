@@ -74,24 +74,14 @@ pub(crate) fn accept<S: OdeSystem>(
         }
     }
     bounded(opts, fine, cond)?;
-    let change = fine.rounding_probe(sys)?;
-    let floor: Vec<f64> = change.iter().map(|c| ROUNDING_SAFETY * c).collect();
+    // Refining does not lower the floor (it raises it slowly): a floor above the tolerance
+    // is refused here rather than chased.
+    let (change, floor) = floor_below_tolerance(sys, fine, est, |_| cond)?;
     let (_, _, relative) = rounding_floor(opts, fine, &change);
-    let (worst, requested, attainable) = est.floor_ratio(&floor);
     let c = Conditioning {
         estimate: cond,
         attainable: relative,
     };
-    // Refining does not lower the floor (it raises it slowly): a floor above the tolerance
-    // is refused here rather than chased.
-    if worst > 1.0 {
-        return Err(BvpError::Unattainable {
-            requested,
-            attainable,
-            condition_estimate: cond,
-            intervals: fine.mesh.intervals(),
-        });
-    }
     // The error is the discretization error plus the rounding error: both must fit.
     est.add_floor(&floor);
     Ok((est.max_ratio <= 1.0).then_some(c))
@@ -161,7 +151,18 @@ pub(crate) fn stalled<S: OdeSystem>(
     fine: &mut Discrete<'_>,
     est: &Estimate,
 ) -> Result<(), BvpError> {
-    let cond = fine.condition_estimate();
+    floor_below_tolerance(sys, fine, est, |d| d.condition_estimate()).map(|_| ())
+}
+
+/// The rounding probe's change per state entry and the floor (`ROUNDING_SAFETY` times it), or
+/// [`BvpError::Unattainable`] if the floor alone exceeds the tolerance somewhere; `cond` gives
+/// the condition estimate the error reports.
+fn floor_below_tolerance<S: OdeSystem>(
+    sys: &S,
+    fine: &mut Discrete<'_>,
+    est: &Estimate,
+    cond: impl FnOnce(&mut Discrete<'_>) -> f64,
+) -> Result<(Vec<f64>, Vec<f64>), BvpError> {
     let change = fine.rounding_probe(sys)?;
     let floor: Vec<f64> = change.iter().map(|c| ROUNDING_SAFETY * c).collect();
     let (worst, requested, attainable) = est.floor_ratio(&floor);
@@ -169,11 +170,11 @@ pub(crate) fn stalled<S: OdeSystem>(
         return Err(BvpError::Unattainable {
             requested,
             attainable,
-            condition_estimate: cond,
+            condition_estimate: cond(fine),
             intervals: fine.mesh.intervals(),
         });
     }
-    Ok(())
+    Ok((change, floor))
 }
 
 fn bounded(opts: &SolverOptions, d: &Discrete<'_>, cond: f64) -> Result<(), BvpError> {

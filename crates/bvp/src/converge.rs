@@ -121,15 +121,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
             // A user function that overflows at an iterate far from the solution: as a
             // failed Newton run, for a nonlinear problem.
             Err(e @ BvpError::NonFinite { .. }) if !setup.linear => {
-                tried.push(NewtonAttempt {
-                    intervals: mesh.intervals(),
-                    iterations: 0,
-                    smallest_damping: 1.0,
-                    last_correction: f64::INFINITY,
-                    last_residual: f64::INFINITY,
-                    converged: false,
-                    pseudo_transient: None,
-                });
+                tried.push(NewtonAttempt::not_run(mesh.intervals(), f64::INFINITY));
                 non_finite = Some(e);
             }
             Err(e) => {
@@ -175,15 +167,7 @@ pub(crate) fn converge<'l, S: OdeSystem, C: Conditions>(
         .find(|a| a.iterations > 0)
         .or(tried.last())
         .cloned()
-        .unwrap_or(NewtonAttempt {
-            intervals: mesh.intervals(),
-            iterations: 0,
-            smallest_damping: 1.0,
-            last_correction: f64::INFINITY,
-            last_residual: f64::INFINITY,
-            converged: false,
-            pseudo_transient: None,
-        });
+        .unwrap_or_else(|| NewtonAttempt::not_run(mesh.intervals(), f64::INFINITY));
     log.failures.extend(tried.iter().cloned());
     if all_non_finite {
         if let Some(e) = non_finite {

@@ -27,6 +27,22 @@ pub struct NewtonAttempt {
     pub pseudo_transient: Option<PseudoTransientRun>,
 }
 
+impl NewtonAttempt {
+    /// A run on a mesh of `intervals` subintervals that took no iteration (a user function
+    /// that overflowed at the start, or nothing to march), with its last residual.
+    pub(crate) fn not_run(intervals: usize, last_residual: f64) -> Self {
+        Self {
+            intervals,
+            iterations: 0,
+            smallest_damping: 1.0,
+            last_correction: f64::INFINITY,
+            last_residual,
+            converged: false,
+            pseudo_transient: None,
+        }
+    }
+}
+
 /// What a pseudo-transient continuation did on one mesh (see
 /// [`SolverOptions::pseudo_transient_steps`](crate::SolverOptions::pseudo_transient_steps)).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]

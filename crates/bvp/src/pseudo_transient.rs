@@ -255,15 +255,7 @@ pub(crate) fn solve<'l, S: OdeSystem, C: Conditions>(
         last_residual: f64::INFINITY,
     };
     let failed = |run: &PseudoTransientRun, newton: Option<NewtonAttempt>| {
-        let mut a = newton.unwrap_or(NewtonAttempt {
-            intervals,
-            iterations: 0,
-            smallest_damping: 1.0,
-            last_correction: f64::INFINITY,
-            last_residual: run.last_residual,
-            converged: false,
-            pseudo_transient: None,
-        });
+        let mut a = newton.unwrap_or_else(|| NewtonAttempt::not_run(intervals, run.last_residual));
         a.pseudo_transient = Some(run.clone());
         a
     };
