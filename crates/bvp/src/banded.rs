@@ -8,12 +8,15 @@
 //! row, the device of Ascher and Russell (1981) that turns non-separated conditions into
 //! separated ones; here it costs `nb` dense columns instead of `nb` extra states per mesh point.
 //!
-//! Elimination runs over the band columns in order, choosing each pivot by partial pivoting among
-//! the rows that have reached that column; the remaining `nb` rows then form a dense Schur
-//! complement in the border columns. `benches/half_ring.rs` (group `linear_solver`) compares this with faer's
-//! general sparse LU on the same systems: on these narrow-banded systems it is several times
-//! faster, which is why it is the default.
+//! A system without border columns (separated conditions, as on the half ring) is factored in
+//! LAPACK's band storage by [`crate::band_lu`], whose updates run over contiguous memory.
+//! Otherwise elimination runs over the band columns in order, choosing each pivot by partial
+//! pivoting among the rows that have reached that column; the remaining `nb` rows then form a
+//! dense Schur complement in the border columns. `benches/half_ring.rs` (group `linear_solver`)
+//! compares this with faer's general sparse LU on the same systems: on these narrow-banded
+//! systems it is several times faster, which is why it is the default.
 
+use crate::band_lu::BandLu;
 use crate::dense_lu::SmallLu;
 
 /// The rows of the system and, after [`factor`](Self::factor), its LU factors.
@@ -38,13 +41,14 @@ pub(crate) struct BorderedBand {
     scratch: Vec<f64>,
     ybuf: Vec<f64>,
     norm1: f64,
-    prow: Vec<f64>,
-    pborder: Vec<f64>,
     colvals: Vec<f64>,
     /// Largest magnitude in the factors (pivot rows, their border parts and the Schur
     /// complement) over the largest of the equilibrated matrix (below 2): the growth factor of
     /// the elimination, whose size decides whether a solve is refined.
     growth: f64,
+    /// The factors in band storage, used instead of the elimination lists when there are no
+    /// border columns (`nb == 0`).
+    banded: Option<BandLu>,
     /// Row equilibration: row `r` was multiplied by `row_scale[r]`, a power of two that brings
     /// its largest entry into `[1, 2)` (exact, and it makes partial pivoting and the condition
     /// estimate independent of how the equations are scaled).
@@ -101,46 +105,42 @@ impl BorderedBand {
         self.n_band + self.nb
     }
 
-    /// `||A||_1` of the rows as assembled.
     /// `||S A D||_1` of the row-equilibrated rows, after choosing the column scaling `D`
     /// (powers of two bringing each column's largest entry into `[1, 2)`).
     fn column_norm1(&mut self) -> f64 {
         let n = self.unknowns();
-        let mut col = vec![0.0f64; n];
-        let mut big = vec![0.0f64; n];
+        let (w, nb, n_band) = (self.w, self.nb, self.n_band);
+        // Column sums in `colvals`, column maxima in `col_scale` (then turned into scales).
+        let col = &mut self.colvals;
+        let big = &mut self.col_scale;
+        col.clear();
+        col.resize(n, 0.0);
+        big.clear();
+        big.resize(n, 0.0);
         for r in 0..self.nrows {
             let s = self.start[r];
-            for c in s..self.end[r] {
-                let v = self.band[r * self.w + c - s].abs();
-                col[c] += v;
-                big[c] = big[c].max(v);
+            let len = self.end[r] - s;
+            let row = &self.band[r * w..r * w + len];
+            for ((c, m), v) in col[s..s + len]
+                .iter_mut()
+                .zip(&mut big[s..s + len])
+                .zip(row)
+            {
+                *c += v.abs();
+                *m = m.max(v.abs());
             }
-            for b in 0..self.nb {
-                let v = self.border[r * self.nb + b].abs();
-                col[self.n_band + b] += v;
-                big[self.n_band + b] = big[self.n_band + b].max(v);
+            let border = &self.border[r * nb..(r + 1) * nb];
+            for ((c, m), v) in col[n_band..].iter_mut().zip(&mut big[n_band..]).zip(border) {
+                *c += v.abs();
+                *m = m.max(v.abs());
             }
         }
-        self.col_scale.clear();
-        self.col_scale.extend(big.iter().map(|&m| {
-            if m > 0.0 && m.is_finite() {
-                2f64.powi(-(m.log2().floor() as i32))
-            } else {
-                1.0
-            }
-        }));
-        col.iter()
-            .zip(&self.col_scale)
-            .map(|(c, d)| c * d)
-            .fold(0.0, f64::max)
-    }
-
-    fn value(&self, r: usize, col: usize) -> f64 {
-        if col < self.start[r] || col >= self.end[r] {
-            0.0
-        } else {
-            self.band[r * self.w + col - self.start[r]]
+        let mut norm = 0.0f64;
+        for (m, c) in big.iter_mut().zip(col.iter()) {
+            *m = binade_scale(*m);
+            norm = norm.max(c * *m);
         }
+        norm
     }
 
     /// Moves row `r`'s window to start at `new_start` (entries before it are zero).
@@ -166,11 +166,7 @@ impl BorderedBand {
                 .iter()
                 .chain(border.iter())
                 .fold(0.0f64, |a, v| a.max(v.abs()));
-            let scale = if big > 0.0 && big.is_finite() {
-                2f64.powi(-(big.log2().floor() as i32))
-            } else {
-                1.0
-            };
+            let scale = binade_scale(big);
             if scale != 1.0 {
                 band.iter_mut().for_each(|v| *v *= scale);
                 border.iter_mut().for_each(|v| *v *= scale);
@@ -192,6 +188,9 @@ impl BorderedBand {
         let start = std::mem::take(&mut self.start);
         self.order.sort_by_key(|&r| start[r]);
         self.start = start;
+        if nb == 0 {
+            return self.factor_band();
+        }
         self.active.clear();
         self.pivot_row.clear();
         self.elim_ptr.clear();
@@ -204,13 +203,13 @@ impl BorderedBand {
                 self.active.push(self.order[next]);
                 next += 1;
             }
-            // Column j of the active rows, read once for the pivot search and the updates.
-            self.colvals.clear();
+            // The pivot: the largest entry of column j among the active rows (each starts at
+            // or before j; an entry past its window is zero).
             let mut best = 0.0;
             let mut at = usize::MAX;
             for (a, &r) in self.active.iter().enumerate() {
-                let v = self.value(r, j);
-                self.colvals.push(v);
+                let off = j - self.start[r];
+                let v = if off < w { self.band[r * w + off] } else { 0.0 };
                 if v.abs() > best {
                     best = v.abs();
                     at = a;
@@ -220,29 +219,20 @@ impl BorderedBand {
                 return Err(BandSingular { column: j });
             }
             let p = self.active.swap_remove(at);
-            self.colvals.swap_remove(at);
             self.pivot_row.push(p);
             let (ps, pe) = (self.start[p], self.end[p]);
-            let pv = self.band[p * w + j - ps];
-            // The pivot row from column j on, and its border part, copied once per column.
-            self.prow.clear();
-            self.prow
-                .extend_from_slice(&self.band[p * w + j - ps..p * w + pe - ps]);
-            self.pborder.clear();
-            self.pborder
-                .extend_from_slice(&self.border[p * nb..(p + 1) * nb]);
-            big = self
-                .prow
+            let inv = 1.0 / self.band[p * w + j - ps];
+            big = self.band[p * w + j - ps..p * w + pe - ps]
                 .iter()
-                .chain(&self.pborder)
+                .chain(&self.border[p * nb..(p + 1) * nb])
                 .fold(big, |a, v| a.max(v.abs()));
-            let inv = 1.0 / pv;
             for a in 0..self.active.len() {
-                let v = self.colvals[a];
+                let r = self.active[a];
+                let off = j - self.start[r];
+                let v = if off < w { self.band[r * w + off] } else { 0.0 };
                 if v == 0.0 {
                     continue;
                 }
-                let r = self.active[a];
                 let l = v * inv;
                 self.elim.push((r, l));
                 if pe > self.start[r] + w {
@@ -251,24 +241,23 @@ impl BorderedBand {
                 let rs = self.start[r];
                 // row r -= l * row p over columns j + 1..pe; column j becomes zero (row r
                 // starts at or before j, or at j + 1 after a rebase).
-                let row = &mut self.band[r * w..(r + 1) * w];
+                let (prow, row) = two_rows(&mut self.band, w, p, r);
                 if j >= rs {
                     row[j - rs] = 0.0;
                 }
                 let from = (j + 1).max(rs);
-                let dst = &mut row[from - rs..pe - rs];
-                let src = &self.prow[from - j..];
-                for (x, &y) in dst.iter_mut().zip(src) {
+                for (x, &y) in row[from - rs..pe - rs]
+                    .iter_mut()
+                    .zip(&prow[from - ps..pe - ps])
+                {
                     *x -= l * y;
                 }
                 if pe > self.end[r] {
                     self.end[r] = pe;
                 }
                 if nb > 0 {
-                    for (x, &y) in self.border[r * nb..(r + 1) * nb]
-                        .iter_mut()
-                        .zip(&self.pborder)
-                    {
+                    let (pborder, border) = two_rows(&mut self.border, nb, p, r);
+                    for (x, &y) in border.iter_mut().zip(pborder.iter()) {
                         *x -= l * y;
                     }
                 }
@@ -301,6 +290,31 @@ impl BorderedBand {
         Ok(())
     }
 
+    /// [`factor`](Self::factor) without border columns: the rows in the order of their first
+    /// column, as a band matrix, by [`BandLu`].
+    fn factor_band(&mut self) -> Result<(), BandSingular> {
+        let w = self.w;
+        let (mut kl, mut ku) = (0, 0);
+        for (i, &r) in self.order.iter().enumerate() {
+            kl = kl.max(i.saturating_sub(self.start[r]));
+            ku = ku.max(self.end[r].saturating_sub(i + 1));
+        }
+        let mut lu = self.banded.take().unwrap_or_default();
+        lu.reset(self.n_band, kl, ku);
+        for (i, &r) in self.order.iter().enumerate() {
+            let s = self.start[r];
+            for (c, &v) in (s..self.end[r]).zip(&self.band[r * w..]) {
+                if v != 0.0 {
+                    lu.set(i, c, v);
+                }
+            }
+        }
+        let outcome = lu.factor();
+        self.growth = lu.u_max / 2.0;
+        self.banded = Some(lu);
+        outcome.map_err(|z| BandSingular { column: z.column })
+    }
+
     /// The growth factor of the last factorization (see the field).
     pub fn growth(&self) -> f64 {
         self.growth
@@ -316,6 +330,17 @@ impl BorderedBand {
 
     /// Solve with the equilibrated system `S A`.
     fn solve_equilibrated(&mut self, b: &mut [f64]) {
+        if self.nb == 0 {
+            if let Some(lu) = &self.banded {
+                let mut y = std::mem::take(&mut self.scratch);
+                y.clear();
+                y.extend(self.order.iter().map(|&r| b[r]));
+                lu.solve(&mut y);
+                b.copy_from_slice(&y);
+                self.scratch = y;
+                return;
+            }
+        }
         let (w, nb, n_band) = (self.w, self.nb, self.n_band);
         for j in 0..n_band {
             let bp = b[self.pivot_row[j]];
@@ -364,6 +389,20 @@ impl BorderedBand {
 
     /// Solve with the transpose of the equilibrated system `S A`.
     fn solve_transpose_equilibrated(&mut self, c: &mut [f64]) {
+        if self.nb == 0 {
+            if let Some(lu) = &self.banded {
+                lu.solve_transpose(c);
+                let mut u = std::mem::take(&mut self.scratch);
+                u.clear();
+                u.resize(c.len(), 0.0);
+                for (i, &r) in self.order.iter().enumerate() {
+                    u[r] = c[i];
+                }
+                c.copy_from_slice(&u);
+                self.scratch = u;
+                return;
+            }
+        }
         let (w, nb, n_band) = (self.w, self.nb, self.n_band);
         let mut u = vec![0.0; self.nrows];
         let mut cc = c.to_vec();
@@ -396,6 +435,32 @@ impl BorderedBand {
             u[p] -= acc;
         }
         c.copy_from_slice(&u);
+    }
+}
+
+/// Rows `p` (read) and `r` (written, `r != p`) of a row-major array of rows of `width`.
+fn two_rows(rows: &mut [f64], width: usize, p: usize, r: usize) -> (&[f64], &mut [f64]) {
+    if p < r {
+        let (a, b) = rows.split_at_mut(r * width);
+        (&a[p * width..(p + 1) * width], &mut b[..width])
+    } else {
+        let (a, b) = rows.split_at_mut(p * width);
+        (&b[..width], &mut a[r * width..(r + 1) * width])
+    }
+}
+
+/// The power of two that brings `m > 0` into `[1, 2)`: `2^-floor(log2 m)`, read off the
+/// exponent bits for normal numbers; 1 for zero, non-finite or subnormal `m`.
+fn binade_scale(m: f64) -> f64 {
+    if !(m.is_normal() && m > 0.0) {
+        return 1.0;
+    }
+    let e = ((m.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let biased = 1023 - e;
+    if (1..=2046).contains(&biased) {
+        f64::from_bits((biased as u64) << 52)
+    } else {
+        2f64.powi(-(e as i32))
     }
 }
 
@@ -433,10 +498,16 @@ impl BorderedBand {
 mod tests {
     use super::*;
 
-    /// Dense check: a random-ish banded system with two border columns.
+    /// Dense check: a random-ish banded system with two border columns, and without (the
+    /// band storage path).
     #[test]
     fn solves_and_transposes_a_bordered_band_system() {
-        let (n_band, nb, w) = (8, 2, 5);
+        solves_and_transposes(2);
+        solves_and_transposes(0);
+    }
+
+    fn solves_and_transposes(nb: usize) {
+        let (n_band, w) = (8, 5);
         let n = n_band + nb;
         let mut dense = vec![0.0; n * n];
         let mut bb = BorderedBand::default();
@@ -448,7 +519,9 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             ((seed >> 33) as f64 / (1u64 << 31) as f64) - 0.5
         };
-        for r in 0..n {
+        // Without borders the rows are pushed in reverse, so that sorting them is exercised.
+        for idx in 0..n {
+            let r = if nb == 0 { n - 1 - idx } else { idx };
             let s = if r < n_band {
                 r.saturating_sub(1)
             } else {
@@ -458,12 +531,12 @@ mod tests {
             for c in s..(s + 3).min(n_band) {
                 let v = rnd();
                 bb.add_band(row, c, v);
-                dense[r * n + c] += v;
+                dense[row * n + c] += v;
             }
             for b in 0..nb {
                 let v = rnd();
                 bb.add_border(row, b, v);
-                dense[r * n + n_band + b] += v;
+                dense[row * n + n_band + b] += v;
             }
         }
         let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();

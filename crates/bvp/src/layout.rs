@@ -244,22 +244,30 @@ impl Layout {
     /// [`state_at`](Self::state_at) from a table.
     pub fn state_with(&self, tab: &PointTable, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
         let k = self.k();
+        let mmax = self.orders.iter().copied().max().unwrap_or(0);
+        // `hp[p] = h^p`, and `ht[p] = h^p t^p / p!` (`p <= max m`, at most 8 entries for the
+        // orders the tables hold; longer states take the general path).
+        if mmax >= 8 || k > 8 {
+            return self.state_at(tab.t, h, z, w, out);
+        }
+        let mut hp = [1.0f64; 9];
+        let mut ht = [0.0f64; 9];
+        for p in 1..=mmax {
+            hp[p] = hp[p - 1] * h;
+        }
+        for (p, (t, &taylor)) in ht.iter_mut().zip(&tab.taylor).enumerate() {
+            *t = hp[p] * taylor;
+        }
         for (i, &m) in self.orders.iter().enumerate() {
             let off = self.offsets[i];
+            let wi = self.local_values(w, i);
+            let zi = &z[off..off + m];
             for j in 0..m {
-                let mut v = 0.0;
-                let mut hp = 1.0;
-                for p in 0..(m - j) {
-                    v += z[off + j + p] * hp * tab.taylor[p];
-                    hp *= h;
-                }
                 let q = m - j;
+                let v: f64 = zi[j..].iter().zip(&ht[..q]).map(|(a, b)| a * b).sum();
                 let jq = &tab.j[q * k..(q + 1) * k];
-                let mut acc = 0.0;
-                for s in 0..k {
-                    acc += w[s * self.n + i] * jq[s];
-                }
-                out[off + j] = v + hp * acc;
+                let acc: f64 = wi[..k].iter().zip(jq).map(|(a, b)| a * b).sum();
+                out[off + j] = v + hp[q] * acc;
             }
         }
     }

@@ -102,6 +102,7 @@
 
 mod adaptive;
 mod assembly;
+mod band_lu;
 mod banded;
 mod basis;
 mod checks;

@@ -1,0 +1,235 @@
+//! LU with partial pivoting of a band matrix in LAPACK's band storage (the algorithm of
+//! `dgbtf2` and `dgbtrs`; Golub and Van Loan, *Matrix Computations*, 4.3.5): the fast path of
+//! [`crate::banded`] when a system has no border columns (separated conditions).
+//!
+//! With the rows sorted by their first column, row `i` spans columns `i - kl ..= i + ku`.
+//! Pivoting among the `kl` rows below the diagonal widens `U` to `kl + ku` superdiagonals. The
+//! candidates for the pivot of column `j` are the rows that reach column `j` and have not been
+//! pivot rows yet, the same set as the general elimination's. Column `j` is stored contiguously
+//! from row `j - kl - ku` to row `j + kl`, so each update of the elimination runs over
+//! contiguous memory.
+
+/// A band matrix and, after [`factor`](Self::factor), its LU factors with the pivots.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct BandLu {
+    n: usize,
+    kl: usize,
+    ku: usize,
+    /// Column `j`, row `i` at `j * ld + i + kl + ku - j`, `ld = 2 kl + ku + 1`.
+    ab: Vec<f64>,
+    pivots: Vec<usize>,
+    /// Largest magnitude in `U`.
+    pub u_max: f64,
+}
+
+/// No usable pivot in this column.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ZeroPivot {
+    pub column: usize,
+}
+
+impl BandLu {
+    fn ld(&self) -> usize {
+        2 * self.kl + self.ku + 1
+    }
+
+    fn at(&self, i: usize, j: usize) -> usize {
+        j * self.ld() + i + self.kl + self.ku - j
+    }
+
+    /// Clears to an `n x n` zero matrix with `kl` sub- and `ku` superdiagonals.
+    pub fn reset(&mut self, n: usize, kl: usize, ku: usize) {
+        self.n = n;
+        self.kl = kl;
+        self.ku = ku;
+        self.ab.clear();
+        self.ab.resize(n * (2 * kl + ku + 1), 0.0);
+        self.pivots.clear();
+        self.u_max = 0.0;
+    }
+
+    /// Sets entry `(i, j)`, within the band (`j <= i + ku`, `i <= j + kl`).
+    pub fn set(&mut self, i: usize, j: usize, v: f64) {
+        debug_assert!(j <= i + self.ku && i <= j + self.kl);
+        let at = self.at(i, j);
+        self.ab[at] = v;
+    }
+
+    /// Factors in place: `P A = L U`, with the row interchanges in `pivots`.
+    pub fn factor(&mut self) -> Result<(), ZeroPivot> {
+        let (n, kl, ku, ld) = (self.n, self.kl, self.ku, self.ld());
+        let diag = kl + ku;
+        let mut ju = 0;
+        let mut u_max = 0.0f64;
+        for j in 0..n {
+            let km = kl.min(n - 1 - j);
+            let col = &self.ab[j * ld + diag..j * ld + diag + km + 1];
+            let mut jp = 0;
+            let mut best = 0.0f64;
+            for (t, v) in col.iter().enumerate() {
+                if v.abs() > best {
+                    best = v.abs();
+                    jp = t;
+                }
+            }
+            if best == 0.0 || !best.is_finite() {
+                return Err(ZeroPivot { column: j });
+            }
+            self.pivots.push(j + jp);
+            ju = ju.max((j + ku + jp).min(n - 1));
+            if jp != 0 {
+                // Rows j and j + jp over columns j..=ju.
+                for c in j..=ju {
+                    let (a, b) = (c * ld + j + diag - c, c * ld + j + jp + diag - c);
+                    self.ab.swap(a, b);
+                }
+            }
+            for c in j..=ju {
+                u_max = u_max.max(self.ab[c * ld + j + diag - c].abs());
+            }
+            if km == 0 {
+                continue;
+            }
+            let inv = 1.0 / self.ab[j * ld + diag];
+            for v in &mut self.ab[j * ld + diag + 1..j * ld + diag + km + 1] {
+                *v *= inv;
+            }
+            for c in j + 1..=ju {
+                // Column c's rows j..=j + km start at offset j + diag - c in its storage.
+                let top = c * ld + j + diag - c;
+                let a = self.ab[top];
+                if a == 0.0 {
+                    continue;
+                }
+                let (left, right) = self.ab.split_at_mut(c * ld);
+                let l = &left[j * ld + diag + 1..j * ld + diag + km + 1];
+                for (x, &m) in right[top - c * ld + 1..top - c * ld + km + 1]
+                    .iter_mut()
+                    .zip(l)
+                {
+                    *x -= m * a;
+                }
+            }
+        }
+        self.u_max = u_max;
+        Ok(())
+    }
+
+    /// Solves `A x = b` in place.
+    pub fn solve(&self, b: &mut [f64]) {
+        let (n, kl, ku, ld) = (self.n, self.kl, self.ku, self.ld());
+        let diag = kl + ku;
+        for j in 0..n {
+            let p = self.pivots[j];
+            if p != j {
+                b.swap(j, p);
+            }
+            let bj = b[j];
+            if bj != 0.0 {
+                let km = kl.min(n - 1 - j);
+                let l = &self.ab[j * ld + diag + 1..j * ld + diag + km + 1];
+                for (x, &m) in b[j + 1..j + 1 + km].iter_mut().zip(l) {
+                    *x -= m * bj;
+                }
+            }
+        }
+        for j in (0..n).rev() {
+            let xj = b[j] / self.ab[j * ld + diag];
+            b[j] = xj;
+            if xj != 0.0 {
+                // Column j of U above the diagonal: rows j - diag.. j - 1.
+                let top = j.saturating_sub(diag);
+                let u = &self.ab[j * ld + top + diag - j..j * ld + diag];
+                for (x, &v) in b[top..j].iter_mut().zip(u) {
+                    *x -= v * xj;
+                }
+            }
+        }
+    }
+
+    /// Solves `A^T x = c` in place.
+    pub fn solve_transpose(&self, c: &mut [f64]) {
+        let (n, kl, ku, ld) = (self.n, self.kl, self.ku, self.ld());
+        let diag = kl + ku;
+        // U^T y = c.
+        for j in 0..n {
+            let top = j.saturating_sub(diag);
+            let u = &self.ab[j * ld + top + diag - j..j * ld + diag];
+            let s: f64 = c[top..j].iter().zip(u).map(|(a, b)| a * b).sum();
+            c[j] = (c[j] - s) / self.ab[j * ld + diag];
+        }
+        // L^T with the interchanges, backwards.
+        for j in (0..n.saturating_sub(1)).rev() {
+            let km = kl.min(n - 1 - j);
+            let l = &self.ab[j * ld + diag + 1..j * ld + diag + km + 1];
+            let s: f64 = c[j + 1..j + 1 + km].iter().zip(l).map(|(a, b)| a * b).sum();
+            c[j] -= s;
+            let p = self.pivots[j];
+            if p != j {
+                c.swap(j, p);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A random band system against its dense product, both ways.
+    #[test]
+    fn solves_and_transposes_a_band_system() {
+        let (n, kl, ku) = (11, 3, 2);
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) as f64 / (1u64 << 31) as f64) - 0.5
+        };
+        let mut dense = vec![0.0; n * n];
+        let mut lu = BandLu::default();
+        lu.reset(n, kl, ku);
+        for i in 0..n {
+            for j in i.saturating_sub(kl)..(i + ku + 1).min(n) {
+                let v = rnd();
+                dense[i * n + j] = v;
+                lu.set(i, j, v);
+            }
+        }
+        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+        let mut b: Vec<f64> = (0..n)
+            .map(|r| (0..n).map(|c| dense[r * n + c] * x[c]).sum())
+            .collect();
+        let mut bt: Vec<f64> = (0..n)
+            .map(|c| (0..n).map(|r| dense[r * n + c] * x[r]).sum())
+            .collect();
+        lu.factor().unwrap();
+        lu.solve(&mut b);
+        lu.solve_transpose(&mut bt);
+        for i in 0..n {
+            assert!(
+                (b[i] - x[i]).abs() < 1e-9,
+                "solve {i}: {} vs {}",
+                b[i],
+                x[i]
+            );
+            assert!(
+                (bt[i] - x[i]).abs() < 1e-9,
+                "transpose {i}: {} vs {}",
+                bt[i],
+                x[i]
+            );
+        }
+    }
+
+    #[test]
+    fn a_zero_column_is_reported() {
+        let mut lu = BandLu::default();
+        lu.reset(3, 1, 1);
+        lu.set(0, 0, 1.0);
+        lu.set(2, 2, 1.0);
+        lu.set(0, 1, 2.0);
+        assert_eq!(lu.factor(), Err(ZeroPivot { column: 1 }));
+    }
+}
