@@ -8,6 +8,12 @@
 //! pivot rows yet, the same set as the general elimination's. Column `j` is stored contiguously
 //! from row `j - kl - ku` to row `j + kl`, so each update of the elimination runs over
 //! contiguous memory.
+//!
+//! Unlike `dgbtf2`, which updates the whole band, the elimination keeps each row's actual end
+//! and each column's last nonzero below the diagonal, and updates only within them; the solves
+//! use the same bounds. On the condensed collocation systems, whose continuity rows start at
+//! different offsets below the diagonal, that skips about half of the band's entries. An entry
+//! skipped is an exact zero, so the factors and solutions are those of the full band.
 
 /// A band matrix and, after [`factor`](Self::factor), its LU factors with the pivots.
 #[derive(Debug, Clone, Default)]
@@ -18,6 +24,12 @@ pub(crate) struct BandLu {
     /// Column `j`, row `i` at `j * ld + i + kl + ku - j`, `ld = 2 kl + ku + 1`.
     ab: Vec<f64>,
     pivots: Vec<usize>,
+    /// One past the last nonzero column of each row (of `U` after factoring).
+    row_end: Vec<usize>,
+    /// Nonzeros of `L` below the diagonal in each column.
+    lower: Vec<usize>,
+    /// The first row with a nonzero of `U` in each column.
+    upper_top: Vec<usize>,
     /// Largest magnitude in `U`.
     pub u_max: f64,
 }
@@ -33,6 +45,7 @@ impl BandLu {
         2 * self.kl + self.ku + 1
     }
 
+    #[cfg(test)]
     fn at(&self, i: usize, j: usize) -> usize {
         j * self.ld() + i + self.kl + self.ku - j
     }
@@ -45,21 +58,38 @@ impl BandLu {
         self.ab.clear();
         self.ab.resize(n * (2 * kl + ku + 1), 0.0);
         self.pivots.clear();
+        self.row_end.clear();
+        self.row_end.extend(0..n);
+        self.lower.clear();
+        self.upper_top.clear();
         self.u_max = 0.0;
     }
 
     /// Sets entry `(i, j)`, within the band (`j <= i + ku`, `i <= j + kl`).
+    #[cfg(test)]
     pub fn set(&mut self, i: usize, j: usize, v: f64) {
         debug_assert!(j <= i + self.ku && i <= j + self.kl);
         let at = self.at(i, j);
         self.ab[at] = v;
+        self.row_end[i] = self.row_end[i].max(j + 1);
+    }
+
+    /// Sets row `i` from column `first` on to `values` (within the band).
+    pub fn set_row(&mut self, i: usize, first: usize, values: &[f64]) {
+        debug_assert!(i <= first + self.kl && first + values.len() <= i + self.ku + 1);
+        // Entry (i, c) sits at c (ld - 1) + i + kl + ku: one row is a stride of ld - 1.
+        let stride = self.ld() - 1;
+        let base = first * stride + i + self.kl + self.ku;
+        for (t, &v) in values.iter().enumerate() {
+            self.ab[base + t * stride] = v;
+        }
+        self.row_end[i] = self.row_end[i].max(first + values.len());
     }
 
     /// Factors in place: `P A = L U`, with the row interchanges in `pivots`.
     pub fn factor(&mut self) -> Result<(), ZeroPivot> {
         let (n, kl, ku, ld) = (self.n, self.kl, self.ku, self.ld());
         let diag = kl + ku;
-        let mut ju = 0;
         let mut u_max = 0.0f64;
         for j in 0..n {
             let km = kl.min(n - 1 - j);
@@ -76,40 +106,56 @@ impl BandLu {
                 return Err(ZeroPivot { column: j });
             }
             self.pivots.push(j + jp);
-            ju = ju.max((j + ku + jp).min(n - 1));
             if jp != 0 {
-                // Rows j and j + jp over columns j..=ju.
-                for c in j..=ju {
+                // Rows j and j + jp, over the columns where either has a nonzero.
+                let end = self.row_end[j].max(self.row_end[j + jp]);
+                for c in j..end {
                     let (a, b) = (c * ld + j + diag - c, c * ld + j + jp + diag - c);
                     self.ab.swap(a, b);
                 }
+                self.row_end.swap(j, j + jp);
             }
-            for c in j..=ju {
+            let end = self.row_end[j];
+            for c in j..end {
                 u_max = u_max.max(self.ab[c * ld + j + diag - c].abs());
             }
-            if km == 0 {
+            // The last nonzero below the pivot (rows further down start after column j).
+            let below = &self.ab[j * ld + diag + 1..j * ld + diag + km + 1];
+            let kt = below.iter().rposition(|&v| v != 0.0).map_or(0, |t| t + 1);
+            self.lower.push(kt);
+            if kt == 0 {
                 continue;
             }
             let inv = 1.0 / self.ab[j * ld + diag];
-            for v in &mut self.ab[j * ld + diag + 1..j * ld + diag + km + 1] {
+            for v in &mut self.ab[j * ld + diag + 1..j * ld + diag + kt + 1] {
                 *v *= inv;
             }
-            for c in j + 1..=ju {
-                // Column c's rows j..=j + km start at offset j + diag - c in its storage.
+            for c in j + 1..end {
+                // Column c's rows j..=j + kt start at offset j + diag - c in its storage.
                 let top = c * ld + j + diag - c;
                 let a = self.ab[top];
                 if a == 0.0 {
                     continue;
                 }
                 let (left, right) = self.ab.split_at_mut(c * ld);
-                let l = &left[j * ld + diag + 1..j * ld + diag + km + 1];
-                for (x, &m) in right[top - c * ld + 1..top - c * ld + km + 1]
+                let l = &left[j * ld + diag + 1..j * ld + diag + kt + 1];
+                for (x, &m) in right[top - c * ld + 1..top - c * ld + kt + 1]
                     .iter_mut()
                     .zip(l)
                 {
                     *x -= m * a;
                 }
             }
+            for e in &mut self.row_end[j + 1..j + kt + 1] {
+                *e = (*e).max(end);
+            }
+        }
+        // Column j of U holds rows i <= j whose row reaches column j.
+        self.upper_top.clear();
+        for j in 0..n {
+            let from = j.saturating_sub(diag);
+            let top = (from..j).find(|&i| self.row_end[i] > j).unwrap_or(j);
+            self.upper_top.push(top);
         }
         self.u_max = u_max;
         Ok(())
@@ -125,10 +171,10 @@ impl BandLu {
                 b.swap(j, p);
             }
             let bj = b[j];
-            if bj != 0.0 {
-                let km = kl.min(n - 1 - j);
-                let l = &self.ab[j * ld + diag + 1..j * ld + diag + km + 1];
-                for (x, &m) in b[j + 1..j + 1 + km].iter_mut().zip(l) {
+            let kt = self.lower[j];
+            if bj != 0.0 && kt > 0 {
+                let l = &self.ab[j * ld + diag + 1..j * ld + diag + kt + 1];
+                for (x, &m) in b[j + 1..j + 1 + kt].iter_mut().zip(l) {
                     *x -= m * bj;
                 }
             }
@@ -137,8 +183,7 @@ impl BandLu {
             let xj = b[j] / self.ab[j * ld + diag];
             b[j] = xj;
             if xj != 0.0 {
-                // Column j of U above the diagonal: rows j - diag.. j - 1.
-                let top = j.saturating_sub(diag);
+                let top = self.upper_top[j];
                 let u = &self.ab[j * ld + top + diag - j..j * ld + diag];
                 for (x, &v) in b[top..j].iter_mut().zip(u) {
                     *x -= v * xj;
@@ -153,16 +198,16 @@ impl BandLu {
         let diag = kl + ku;
         // U^T y = c.
         for j in 0..n {
-            let top = j.saturating_sub(diag);
+            let top = self.upper_top[j];
             let u = &self.ab[j * ld + top + diag - j..j * ld + diag];
             let s: f64 = c[top..j].iter().zip(u).map(|(a, b)| a * b).sum();
             c[j] = (c[j] - s) / self.ab[j * ld + diag];
         }
         // L^T with the interchanges, backwards.
         for j in (0..n.saturating_sub(1)).rev() {
-            let km = kl.min(n - 1 - j);
-            let l = &self.ab[j * ld + diag + 1..j * ld + diag + km + 1];
-            let s: f64 = c[j + 1..j + 1 + km].iter().zip(l).map(|(a, b)| a * b).sum();
+            let kt = self.lower[j];
+            let l = &self.ab[j * ld + diag + 1..j * ld + diag + kt + 1];
+            let s: f64 = c[j + 1..j + 1 + kt].iter().zip(l).map(|(a, b)| a * b).sum();
             c[j] -= s;
             let p = self.pivots[j];
             if p != j {

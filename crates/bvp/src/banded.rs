@@ -40,7 +40,9 @@ pub(crate) struct BorderedBand {
     schur_mat: Vec<f64>,
     scratch: Vec<f64>,
     ybuf: Vec<f64>,
-    norm1: f64,
+    /// `||S A D||_1`, computed when the condition estimate first asks for it (the rows are
+    /// kept intact by the band storage path) or before the general elimination changes them.
+    norm1: Option<f64>,
     colvals: Vec<f64>,
     /// Largest magnitude in the factors (pivot rows, their border parts and the Schur
     /// complement) over the largest of the equilibrated matrix (below 2): the growth factor of
@@ -182,7 +184,7 @@ impl BorderedBand {
         }
         let (w, nb) = (self.w, self.nb);
         self.equilibrate_rows();
-        self.norm1 = self.column_norm1();
+        self.norm1 = (nb > 0).then(|| self.column_norm1());
         self.order.clear();
         self.order.extend(0..self.nrows);
         let start = std::mem::take(&mut self.start);
@@ -303,11 +305,7 @@ impl BorderedBand {
         lu.reset(self.n_band, kl, ku);
         for (i, &r) in self.order.iter().enumerate() {
             let s = self.start[r];
-            for (c, &v) in (s..self.end[r]).zip(&self.band[r * w..]) {
-                if v != 0.0 {
-                    lu.set(i, c, v);
-                }
-            }
+            lu.set_row(i, s, &self.band[r * w..r * w + self.end[r] - s]);
         }
         let outcome = lu.factor();
         self.growth = lu.u_max / 2.0;
@@ -469,7 +467,15 @@ impl BorderedBand {
     /// the row- and column-equilibrated system from the factors (Higham, *Accuracy and Stability of Numerical
     /// Algorithms*, Alg. 15.3); `||S A||_1` is taken before factoring.
     pub fn condition_estimate(&mut self) -> f64 {
-        let (n, norm_a) = (self.unknowns(), self.norm1);
+        let norm_a = match self.norm1 {
+            Some(norm) => norm,
+            None => {
+                let norm = self.column_norm1();
+                self.norm1 = Some(norm);
+                norm
+            }
+        };
+        let n = self.unknowns();
         let this = std::cell::RefCell::new(self);
         crate::condition::condition_1norm(
             n,

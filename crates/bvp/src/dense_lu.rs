@@ -79,6 +79,9 @@ impl SmallLu {
 
     /// Solve `A X = B` in place for the row-major `n x ncols` block `b`.
     pub fn solve_in_place(&self, b: &mut [f64], ncols: usize) {
+        if ncols == 1 {
+            return self.solve_vector(b);
+        }
         let n = self.n;
         let b = &mut b[..n * ncols];
         for (c, &p) in self.swaps.iter().enumerate() {
@@ -121,6 +124,38 @@ impl SmallLu {
 }
 
 impl SmallLu {
+    /// [`solve_in_place`](Self::solve_in_place) for one right-hand side, with the same
+    /// operations in the same order (the local solves of every Newton step and of the rounding
+    /// probe take one column, and the general loop's overhead per entry was most of their cost).
+    fn solve_vector(&self, b: &mut [f64]) {
+        let n = self.n;
+        let b = &mut b[..n];
+        for (c, &p) in self.swaps.iter().enumerate() {
+            if p != c {
+                b.swap(c, p);
+            }
+        }
+        let lu = &self.lu;
+        for r in 1..n {
+            let mut a = b[r];
+            for (&f, &v) in lu[r * n..r * n + r].iter().zip(&b[..r]) {
+                if f != 0.0 {
+                    a -= f * v;
+                }
+            }
+            b[r] = a;
+        }
+        for r in (0..n).rev() {
+            let mut a = b[r];
+            for (&f, &v) in lu[r * n + r + 1..(r + 1) * n].iter().zip(&b[r + 1..]) {
+                if f != 0.0 {
+                    a -= f * v;
+                }
+            }
+            b[r] = a * (1.0 / lu[r * n + r]);
+        }
+    }
+
     /// Solve `A^T x = b` in place for one right-hand side.
     pub fn solve_transpose_in_place(&self, b: &mut [f64], scratch: &mut Vec<f64>) {
         let n = self.n;

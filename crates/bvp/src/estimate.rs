@@ -162,6 +162,8 @@ pub(crate) fn estimate(
     // (subinterval ends included), per state entry: a lower bound of `|u|` between them.
     let mut prev = vec![0.0f64; mstar];
     let mut step = vec![0.0f64; mstar];
+    // The basis tables at the samples, looked up once for every subinterval.
+    let tables = SAMPLES.map(|(t, _, tf)| (lay.sample(t), lay.sample(tf)));
     for (q, iv) in coarse.intervals.iter().enumerate() {
         let zc = &coarse.z[iv.state..iv.state + mstar];
         let wc = &coarse.w[q * kn..(q + 1) * kn];
@@ -171,7 +173,7 @@ pub(crate) fn estimate(
         step.iter_mut().for_each(|s| *s = 0.0);
         for (sample, &(t, half, tf)) in SAMPLES.iter().enumerate() {
             let first_sample = sample == 0;
-            match lay.sample(t) {
+            match tables[sample].0 {
                 Some(tab) => lay.state_with(tab, iv.h, zc, wc, &mut vc),
                 None => lay.state_at(t, iv.h, zc, wc, &mut vc),
             }
@@ -180,7 +182,7 @@ pub(crate) fn estimate(
             let fiv = &fine.intervals[fq];
             let zf = &fine.z[fiv.state..fiv.state + mstar];
             let wf = &fine.w[fq * kn..(fq + 1) * kn];
-            match lay.sample(tf) {
+            match tables[sample].1 {
                 Some(tab) => lay.state_with(tab, fiv.h, zf, wf, &mut vf),
                 None => lay.state_at(tf, fiv.h, zf, wf, &mut vf),
             }

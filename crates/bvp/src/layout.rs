@@ -252,8 +252,12 @@ impl Layout {
         }
         let mut hp = [1.0f64; 9];
         let mut ht = [0.0f64; 9];
-        for p in 1..=mmax {
-            hp[p] = hp[p - 1] * h;
+        // The running power stays in a register (read back from `hp`, the chain of stores and
+        // loads was a third of this function's time under `perf annotate`).
+        let mut power = 1.0;
+        for v in &mut hp[1..=mmax] {
+            power *= h;
+            *v = power;
         }
         for (p, (t, &taylor)) in ht.iter_mut().zip(&tab.taylor).enumerate() {
             *t = hp[p] * taylor;

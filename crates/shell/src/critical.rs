@@ -18,18 +18,18 @@ fn negative(alpha2: f64, kbar: f64, wbar2: f64) -> bool {
     cubic_discriminant(r.h1, r.h2, r.h3) < 0.0
 }
 
-/// Entries of the per-thread memo of [`first_critical_wbar2`].
-const MEMO_SLOTS: usize = 64;
-
-/// A memo entry: the bits of `(alpha2, kbar)` and the answer.
-type MemoEntry = Option<(u64, u64, Option<f64>)>;
+/// Rings the per-thread memo of [`first_critical_wbar2`] holds before it starts afresh.
+const MEMO_CAPACITY: usize = 4096;
 
 thread_local! {
-    /// Direct-mapped memo of the last rings seen on this thread: a sweep over speed or load
-    /// meets the same `(alpha^2, kbar)` in every case, and the scan costs about 300
-    /// discriminant evaluations (8% of a half-ring collocation case of `ringstiff sweep`).
-    static MEMO: std::cell::RefCell<[MemoEntry; MEMO_SLOTS]> =
-        const { std::cell::RefCell::new([None; MEMO_SLOTS]) };
+    /// Memo of the rings seen on this thread, keyed by the bits of `(alpha^2, kbar)`: a sweep
+    /// over speed or load meets the same ring in every case, and the scan costs about 300
+    /// discriminant evaluations (8% of a half-ring collocation case of `ringstiff sweep`). Its
+    /// first form, 64 direct-mapped slots, missed whenever two rings of a sweep shared a slot:
+    /// on a 100-speed by 50-foundation grid the scan still took 5.8% of the time (`perf
+    /// record`), and none after this change.
+    static MEMO: std::cell::RefCell<std::collections::HashMap<(u64, u64), Option<f64>>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
 }
 
 /// The smallest zero of the discriminant in `(0, 1)` for the ring `(alpha2, kbar)`, or `None`
@@ -38,17 +38,17 @@ thread_local! {
 /// answer is a pure function of the two groups, memoised per thread.
 pub(crate) fn first_critical_wbar2(alpha2: f64, kbar: f64) -> Option<f64> {
     let key = (alpha2.to_bits(), kbar.to_bits());
-    let slot = (key.0 ^ key.1.rotate_left(17)).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 58;
-    let slot = slot as usize % MEMO_SLOTS;
-    let hit = MEMO.with(|m| match m.borrow()[slot] {
-        Some((a, k, answer)) if (a, k) == key => Some(answer),
-        _ => None,
-    });
-    if let Some(answer) = hit {
+    if let Some(answer) = MEMO.with(|m| m.borrow().get(&key).copied()) {
         return answer;
     }
     let answer = scan(alpha2, kbar);
-    MEMO.with(|m| m.borrow_mut()[slot] = Some((key.0, key.1, answer)));
+    MEMO.with(|m| {
+        let mut m = m.borrow_mut();
+        if m.len() >= MEMO_CAPACITY {
+            m.clear();
+        }
+        m.insert(key, answer);
+    });
     answer
 }
 
