@@ -8,8 +8,9 @@
 //! row, the device of Ascher and Russell (1981) that turns non-separated conditions into
 //! separated ones; here it costs `nb` dense columns instead of `nb` extra states per mesh point.
 //!
-//! A system without border columns (separated conditions, as on the half ring) is factored in
-//! LAPACK's band storage by [`crate::band_lu`], whose updates run over contiguous memory.
+//! A system without border columns (separated conditions and no unknown parameters, as on the
+//! half ring) is factored in LAPACK's band storage by [`crate::band_lu`], whose updates run over
+//! contiguous memory.
 //! Otherwise elimination runs over the band columns in order, choosing each pivot by partial
 //! pivoting among the rows that have reached that column; the remaining `nb` rows then form a
 //! dense Schur complement in the border columns. `benches/half_ring.rs` (group `linear_solver`)
