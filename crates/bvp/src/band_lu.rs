@@ -225,13 +225,7 @@ mod tests {
     #[test]
     fn solves_and_transposes_a_band_system() {
         let (n, kl, ku) = (11, 3, 2);
-        let mut seed = 7u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 33) as f64 / (1u64 << 31) as f64) - 0.5
-        };
+        let mut rnd = crate::dense_check::entries(7);
         let mut dense = vec![0.0; n * n];
         let mut lu = BandLu::default();
         lu.reset(n, kl, ku);
@@ -242,30 +236,46 @@ mod tests {
                 lu.set(i, j, v);
             }
         }
-        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
-        let mut b: Vec<f64> = (0..n)
-            .map(|r| (0..n).map(|c| dense[r * n + c] * x[c]).sum())
-            .collect();
-        let mut bt: Vec<f64> = (0..n)
-            .map(|c| (0..n).map(|r| dense[r * n + c] * x[r]).sum())
-            .collect();
+        let (x, mut b, mut bt) = crate::dense_check::problem(&dense, n);
         lu.factor().unwrap();
         lu.solve(&mut b);
         lu.solve_transpose(&mut bt);
+        crate::dense_check::assert_solution(&b, &x, "solve");
+        crate::dense_check::assert_solution(&bt, &x, "transpose");
+    }
+
+    /// Zeros inside the band (rows that end early, columns with few entries below the
+    /// diagonal) and small diagonals, so that rows are interchanged and the elimination's
+    /// bounds are exercised.
+    #[test]
+    fn solves_a_sparse_band_system_with_interchanges() {
+        let (n, kl, ku) = (14, 4, 3);
+        let mut rnd = crate::dense_check::entries(11);
+        let mut dense = vec![0.0; n * n];
+        let mut lu = BandLu::default();
+        lu.reset(n, kl, ku);
         for i in 0..n {
-            assert!(
-                (b[i] - x[i]).abs() < 1e-9,
-                "solve {i}: {} vs {}",
-                b[i],
-                x[i]
-            );
-            assert!(
-                (bt[i] - x[i]).abs() < 1e-9,
-                "transpose {i}: {} vs {}",
-                bt[i],
-                x[i]
-            );
+            for j in i.saturating_sub(kl)..(i + ku + 1).min(n) {
+                let keep = rnd();
+                let v = rnd();
+                let v = match (i == j, keep > 0.0) {
+                    (true, _) => 1e-3 * v + 1e-4,
+                    (false, true) => v,
+                    (false, false) => 0.0,
+                };
+                if v != 0.0 {
+                    dense[i * n + j] = v;
+                    lu.set(i, j, v);
+                }
+            }
         }
+        let (x, mut b, mut bt) = crate::dense_check::problem(&dense, n);
+        lu.factor().unwrap();
+        assert!(lu.pivots.iter().enumerate().any(|(j, &p)| p != j));
+        lu.solve(&mut b);
+        lu.solve_transpose(&mut bt);
+        crate::dense_check::assert_solution(&b, &x, "solve");
+        crate::dense_check::assert_solution(&bt, &x, "transpose");
     }
 
     #[test]

@@ -44,7 +44,7 @@ pub(crate) struct BorderedBand {
     /// `||S A D||_1`, computed when the condition estimate first asks for it (the rows are
     /// kept intact by the band storage path) or before the general elimination changes them.
     norm1: Option<f64>,
-    colvals: Vec<f64>,
+    col_sums: Vec<f64>,
     /// Largest magnitude in the factors (pivot rows, their border parts and the Schur
     /// complement) over the largest of the equilibrated matrix (below 2): the growth factor of
     /// the elimination, whose size decides whether a solve is refined.
@@ -113,8 +113,8 @@ impl BorderedBand {
     fn column_norm1(&mut self) -> f64 {
         let n = self.unknowns();
         let (w, nb, n_band) = (self.w, self.nb, self.n_band);
-        // Column sums in `colvals`, column maxima in `col_scale` (then turned into scales).
-        let col = &mut self.colvals;
+        // Column sums in `col_sums`, column maxima in `col_scale` (then turned into scales).
+        let col = &mut self.col_sums;
         let big = &mut self.col_scale;
         col.clear();
         col.resize(n, 0.0);
@@ -466,7 +466,8 @@ fn binade_scale(m: f64) -> f64 {
 impl BorderedBand {
     /// Hager–Higham estimate of the 1-norm condition number `||S A D||_1 ||(S A D)^-1||_1` of
     /// the row- and column-equilibrated system from the factors (Higham, *Accuracy and Stability of Numerical
-    /// Algorithms*, Alg. 15.3); `||S A||_1` is taken before factoring.
+    /// Algorithms*, Alg. 15.3); `||S A D||_1` is taken from the rows before the general
+    /// elimination changes them, or on first use (the band storage path keeps them).
     pub fn condition_estimate(&mut self) -> f64 {
         let norm_a = match self.norm1 {
             Some(norm) => norm,
@@ -519,13 +520,7 @@ mod tests {
         let mut dense = vec![0.0; n * n];
         let mut bb = BorderedBand::default();
         bb.reset(n_band, nb, w);
-        let mut seed = 1u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 33) as f64 / (1u64 << 31) as f64) - 0.5
-        };
+        let mut rnd = crate::dense_check::entries(1);
         // Without borders the rows are pushed in reverse, so that sorting them is exercised.
         for idx in 0..n {
             let r = if nb == 0 { n - 1 - idx } else { idx };
@@ -546,29 +541,11 @@ mod tests {
                 dense[row * n + n_band + b] += v;
             }
         }
-        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
-        let mut b: Vec<f64> = (0..n)
-            .map(|r| (0..n).map(|c| dense[r * n + c] * x[c]).sum())
-            .collect();
-        let mut bt: Vec<f64> = (0..n)
-            .map(|c| (0..n).map(|r| dense[r * n + c] * x[r]).sum())
-            .collect();
+        let (x, mut b, mut bt) = crate::dense_check::problem(&dense, n);
         bb.factor().unwrap();
         bb.solve(&mut b);
         bb.solve_transpose(&mut bt);
-        for i in 0..n {
-            assert!(
-                (b[i] - x[i]).abs() < 1e-9,
-                "solve {i}: {} vs {}",
-                b[i],
-                x[i]
-            );
-            assert!(
-                (bt[i] - x[i]).abs() < 1e-9,
-                "transpose {i}: {} vs {}",
-                bt[i],
-                x[i]
-            );
-        }
+        crate::dense_check::assert_solution(&b, &x, "solve");
+        crate::dense_check::assert_solution(&bt, &x, "transpose");
     }
 }

@@ -245,9 +245,9 @@ impl Layout {
     pub fn state_with(&self, tab: &PointTable, h: f64, z: &[f64], w: &[f64], out: &mut [f64]) {
         let k = self.k();
         let mmax = self.orders.iter().copied().max().unwrap_or(0);
-        // `hp[p] = h^p`, and `ht[p] = h^p t^p / p!` (`p <= max m`, at most 8 entries for the
-        // orders the tables hold; longer states take the general path).
-        if mmax >= 8 || k > 8 {
+        // `hp[p] = h^p`, and `ht[p] = h^p t^p / p!` (`p <= max m`; orders above 8 take the
+        // general path).
+        if mmax > 8 || k > 8 {
             return self.state_at(tab.t, h, z, w, out);
         }
         let mut hp = [1.0f64; 9];

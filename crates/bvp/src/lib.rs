@@ -111,6 +111,8 @@ mod conditions;
 mod continuation;
 mod converge;
 mod dense;
+#[cfg(test)]
+mod dense_check;
 mod dense_lu;
 mod diagnostics;
 mod discrete;
