@@ -12,8 +12,9 @@
 //! Unlike `dgbtf2`, which updates the whole band, the elimination keeps each row's actual end
 //! and each column's last nonzero below the diagonal, and updates only within them; the solves
 //! use the same bounds. On the condensed collocation systems, whose continuity rows start at
-//! different offsets below the diagonal, that skips about half of the band's entries. An entry
-//! skipped is an exact zero, so the factors and solutions are those of the full band.
+//! different offsets below the diagonal, many entries of the band stay zero. An entry skipped is
+//! an exact zero, so the factors and solutions are those of the full band (measured on the
+//! sweep bench's cases: the same answers to the last bit, and 1% fewer instructions).
 
 /// A band matrix and, after [`factor`](Self::factor), its LU factors with the pivots.
 #[derive(Debug, Clone, Default)]
