@@ -1,6 +1,7 @@
 //! LU with partial pivoting of a band matrix in LAPACK's band storage (the algorithm of
 //! `dgbtf2` and `dgbtrs`; Golub and Van Loan, *Matrix Computations*, 4.3.5): the fast path of
-//! [`crate::banded`] when a system has no border columns (separated conditions).
+//! [`crate::banded`] when a system has no border columns (separated conditions and no unknown
+//! parameters).
 //!
 //! With the rows sorted by their first column, row `i` spans columns `i - kl ..= i + ku`.
 //! Pivoting among the `kl` rows below the diagonal widens `U` to `kl + ku` superdiagonals. The
@@ -222,48 +223,20 @@ impl BandLu {
 mod tests {
     use super::*;
 
-    /// A random band system against its dense product, both ways.
-    #[test]
-    fn solves_and_transposes_a_band_system() {
-        let (n, kl, ku) = (11, 3, 2);
-        let mut rnd = crate::dense_check::entries(7);
+    /// Builds the `n x n` band matrix with entries `entry(i, j)` (zeros left out), factors it
+    /// and checks both solves against its dense copy; returns the factors.
+    fn factored_and_checked(
+        n: usize,
+        kl: usize,
+        ku: usize,
+        mut entry: impl FnMut(usize, usize) -> f64,
+    ) -> BandLu {
         let mut dense = vec![0.0; n * n];
         let mut lu = BandLu::default();
         lu.reset(n, kl, ku);
         for i in 0..n {
             for j in i.saturating_sub(kl)..(i + ku + 1).min(n) {
-                let v = rnd();
-                dense[i * n + j] = v;
-                lu.set(i, j, v);
-            }
-        }
-        let (x, mut b, mut bt) = crate::dense_check::problem(&dense, n);
-        lu.factor().unwrap();
-        lu.solve(&mut b);
-        lu.solve_transpose(&mut bt);
-        crate::dense_check::assert_solution(&b, &x, "solve");
-        crate::dense_check::assert_solution(&bt, &x, "transpose");
-    }
-
-    /// Zeros inside the band (rows that end early, columns with few entries below the
-    /// diagonal) and small diagonals, so that rows are interchanged and the elimination's
-    /// bounds are exercised.
-    #[test]
-    fn solves_a_sparse_band_system_with_interchanges() {
-        let (n, kl, ku) = (14, 4, 3);
-        let mut rnd = crate::dense_check::entries(11);
-        let mut dense = vec![0.0; n * n];
-        let mut lu = BandLu::default();
-        lu.reset(n, kl, ku);
-        for i in 0..n {
-            for j in i.saturating_sub(kl)..(i + ku + 1).min(n) {
-                let keep = rnd();
-                let v = rnd();
-                let v = match (i == j, keep > 0.0) {
-                    (true, _) => 1e-3 * v + 1e-4,
-                    (false, true) => v,
-                    (false, false) => 0.0,
-                };
+                let v = entry(i, j);
                 if v != 0.0 {
                     dense[i * n + j] = v;
                     lu.set(i, j, v);
@@ -272,11 +245,36 @@ mod tests {
         }
         let (x, mut b, mut bt) = crate::dense_check::problem(&dense, n);
         lu.factor().unwrap();
-        assert!(lu.pivots.iter().enumerate().any(|(j, &p)| p != j));
         lu.solve(&mut b);
         lu.solve_transpose(&mut bt);
         crate::dense_check::assert_solution(&b, &x, "solve");
         crate::dense_check::assert_solution(&bt, &x, "transpose");
+        lu
+    }
+
+    /// A random band system against its dense product, both ways.
+    #[test]
+    fn solves_and_transposes_a_band_system() {
+        let mut rnd = crate::dense_check::entries(7);
+        factored_and_checked(11, 3, 2, |_, _| rnd());
+    }
+
+    /// Zeros inside the band (rows that end early, columns with few entries below the
+    /// diagonal) and small diagonals, so that rows are interchanged and the elimination's
+    /// bounds are exercised.
+    #[test]
+    fn solves_a_sparse_band_system_with_interchanges() {
+        let mut rnd = crate::dense_check::entries(11);
+        let lu = factored_and_checked(14, 4, 3, |i, j| {
+            let keep = rnd();
+            let v = rnd();
+            match (i == j, keep > 0.0) {
+                (true, _) => 1e-3 * v + 1e-4,
+                (false, true) => v,
+                (false, false) => 0.0,
+            }
+        });
+        assert!(lu.pivots.iter().enumerate().any(|(j, &p)| p != j));
     }
 
     #[test]

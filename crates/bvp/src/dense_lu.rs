@@ -127,7 +127,9 @@ impl SmallLu {
     /// [`solve_in_place`](Self::solve_in_place) for one right-hand side, with the same
     /// operations in the same order. The local solves of every Newton step and of the rounding
     /// probe take one column; through the general loop they took 7.1% of a sweep's time, and
-    /// 4.1% this way (`perf record` on `ringstiff sweep`).
+    /// 4.1% this way (`perf record ringstiff sweep --threads 1 --method colloc-ring --half-ring
+    /// --tol 1e-8 --grid rpm=100:2800:N --grid foundation-lb-in3=log:2.7:270:50 --out
+    /// s.jsonl`, `N = 100` before and `200` after).
     fn solve_vector(&self, b: &mut [f64]) {
         let n = self.n;
         let b = &mut b[..n];

@@ -26,8 +26,10 @@ thread_local! {
     /// over speed or load meets the same ring in every case, and the scan costs about 300
     /// discriminant evaluations (8% of a half-ring collocation case of `ringstiff sweep`). Its
     /// first form, 64 direct-mapped slots, missed whenever two rings of a sweep shared a slot:
-    /// on a 100-speed by 50-foundation grid the scan still took 5.8% of the time (`perf
-    /// record`), and none after this change.
+    /// on a 100-speed by 50-foundation grid the scan still took 5.8% of the time, and with the
+    /// map it does not appear (`perf record ringstiff sweep --threads 1 --method colloc-ring
+    /// --half-ring --tol 1e-8 --grid rpm=100:2800:100 --grid
+    /// foundation-lb-in3=log:2.7:270:50 --out s.jsonl`).
     static MEMO: std::cell::RefCell<std::collections::HashMap<(u64, u64), Option<f64>>> =
         std::cell::RefCell::new(std::collections::HashMap::new());
 }
