@@ -130,6 +130,17 @@ impl From<&Warning> for WarningReport {
 /// # Ok::<(), shell::ModelError>(())
 /// ```
 pub fn check(g: &Groups, load_point_deflection: f64, compliance: f64) -> Vec<Warning> {
+    check_with(g, load_point_deflection, compliance, None)
+}
+
+/// [`check`] with the nearest resonance `(n, D(n) / A2)` already found (a collocation answer's
+/// diagnostics carry it), so that the 257 modal stiffnesses are not evaluated twice per case.
+pub(crate) fn check_with(
+    g: &Groups,
+    load_point_deflection: f64,
+    compliance: f64,
+    nearest: Option<(u32, f64)>,
+) -> Vec<Warning> {
     let mut out = Vec::new();
     let ratio = load_point_deflection.abs();
     if ratio > LARGE_DEFLECTION_RATIO {
@@ -138,8 +149,8 @@ pub fn check(g: &Groups, load_point_deflection: f64, compliance: f64) -> Vec<War
     if compliance < 0.0 {
         out.push(Warning::NegativeStiffness { compliance });
     }
-    let c = Coefficients::new(g);
-    let (mode, relative_modal_stiffness) = formulations::nearest_resonance(&c);
+    let (mode, relative_modal_stiffness) =
+        nearest.unwrap_or_else(|| formulations::nearest_resonance(&Coefficients::new(g)));
     if relative_modal_stiffness.abs() < NEAR_RESONANCE {
         out.push(Warning::NearResonance {
             mode,

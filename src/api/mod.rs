@@ -143,7 +143,13 @@ pub fn analyse_with(
         let (_, r) = run_method_with(method, &unit, &[], options, 1, workspace)?;
         (r.load_point_deflection, true)
     };
-    let warnings = crate::warnings::check(g, result.load_point_deflection, compliance);
+    let nearest = result
+        .diagnostics
+        .collocation
+        .as_ref()
+        .map(|d| (d.nearest_mode, d.relative_modal_stiffness));
+    let warnings =
+        crate::warnings::check_with(g, result.load_point_deflection, compliance, nearest);
     Ok(Analysis {
         choice,
         method,

@@ -163,13 +163,10 @@ impl BorderedBand {
         let (w, nb) = (self.w, self.nb);
         self.row_scale.clear();
         for r in 0..self.nrows {
-            let band = &mut self.band[r * w..(r + 1) * w];
+            // Entries past the row's end are zero.
+            let band = &mut self.band[r * w..r * w + self.end[r] - self.start[r]];
             let border = &mut self.border[r * nb..(r + 1) * nb];
-            let big = band
-                .iter()
-                .chain(border.iter())
-                .fold(0.0f64, |a, v| a.max(v.abs()));
-            let scale = binade_scale(big);
+            let scale = binade_scale(max_abs(border, max_abs(band, 0.0)));
             if scale != 1.0 {
                 band.iter_mut().for_each(|v| *v *= scale);
                 border.iter_mut().for_each(|v| *v *= scale);
@@ -446,6 +443,13 @@ fn two_rows(rows: &mut [f64], width: usize, p: usize, r: usize) -> (&[f64], &mut
         let (a, b) = rows.split_at_mut(p * width);
         (&b[..width], &mut a[r * width..(r + 1) * width])
     }
+}
+
+/// The largest of `from` and the magnitudes in `values` (NaN entries are passed over).
+fn max_abs(values: &[f64], from: f64) -> f64 {
+    values
+        .iter()
+        .fold(from, |m, v| if v.abs() > m { v.abs() } else { m })
 }
 
 /// The power of two that brings `m > 0` into `[1, 2)`: `2^-floor(log2 m)`, read off the

@@ -106,6 +106,10 @@ pub(crate) struct Discrete<'a> {
 /// the half-ring bench.
 const REFINE_GROWTH: f64 = 64.0;
 
+/// How many condensed widths [`Discrete::linearize_constant`] looks a subinterval's width up
+/// among.
+const SHARED_WIDTHS: usize = 8;
+
 impl<'a> Discrete<'a> {
     /// Zero unknowns on `mesh`, parameters `p`.
     pub fn new(
@@ -241,26 +245,30 @@ impl<'a> Discrete<'a> {
     }
 
     /// [`linearize`] for a linear system with constant coefficients: a subinterval of the same
-    /// region and width as the last one condensed (to within a few units of rounding: the two
-    /// halves of a halved subinterval) shares its condensation, copied, and has only its
-    /// right-hand sides evaluated. A uniform mesh condenses once per region, a halved one once
-    /// per pair.
+    /// region and width as one already condensed on this mesh (to within a few units of
+    /// rounding: the two halves of a halved subinterval) shares its condensation, copied, and
+    /// has only its right-hand sides evaluated. A uniform mesh condenses once per region; a
+    /// mesh whose widths take a few values (a halved one, or a start graded in powers of two)
+    /// once per width. The widths are looked up among the last [`SHARED_WIDTHS`] condensed.
     fn linearize_constant<S: OdeSystem, C: Conditions>(
         &mut self,
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
         let lay = self.lay;
         let (mstar, kn) = (lay.mstar, lay.local());
-        // (region, width, subinterval that holds the condensation) of the last one condensed.
-        let mut last: Option<(usize, f64, usize)> = None;
+        // (region, width, subinterval that holds the condensation) of the last ones condensed,
+        // the newest at `next % SHARED_WIDTHS`.
+        let mut condensed = [(usize::MAX, 0.0f64, 0usize); SHARED_WIDTHS];
+        let mut next = 0;
         let mut res: f64 = 0.0;
         for (q, iv) in self.intervals.iter().enumerate() {
             let zl = &self.z[iv.state..iv.state + mstar];
             let zr = &self.z[iv.state + mstar..iv.state + 2 * mstar];
             let w = &self.w[q * kn..(q + 1) * kn];
-            let shared = last
-                .filter(|&(r, h, _)| r == iv.region && (h - iv.h).abs() <= 8.0 * f64::EPSILON * h)
-                .map(|(_, _, at)| at);
+            let shared = condensed[..next.min(SHARED_WIDTHS)]
+                .iter()
+                .find(|&&(r, h, _)| r == iv.region && (h - iv.h).abs() <= 8.0 * f64::EPSILON * h)
+                .map(|&(_, _, at)| at);
             let lr = match shared {
                 Some(at) => {
                     let (done, rest) = self.blocks.split_at_mut(q);
@@ -278,7 +286,8 @@ impl<'a> Discrete<'a> {
                     )?
                 }
                 None => {
-                    last = Some((iv.region, iv.h, q));
+                    condensed[next % SHARED_WIDTHS] = (iv.region, iv.h, q);
+                    next += 1;
                     linearize(
                         &prob.system,
                         lay,

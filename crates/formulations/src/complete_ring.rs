@@ -44,6 +44,12 @@ impl Eq6 {
             h4: c.h4 / l6,
         }
     }
+
+    /// `[H1, H2, H3]` in the stretched angle: the characteristic polynomial of Eq. 6 (Eq. 9)
+    /// is `s^6 + H1 s^4 + H2 s^2 - H3`.
+    pub fn characteristic(&self) -> [f64; 3] {
+        [self.h1, self.h2, self.h3]
+    }
 }
 
 /// The stretch `L = max(1, |A2|^(1/4) / 4)` of the angle for the Eq. 6 routes.

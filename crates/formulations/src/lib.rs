@@ -70,6 +70,7 @@ pub mod dodge;
 mod error;
 mod modes;
 mod solution;
+mod start_mesh;
 
 pub use complete_ring::{eq6_scale, Eq6};
 pub use coupled::Eq5;
@@ -239,6 +240,11 @@ impl CollocationOptions {
 /// the Fourier series of the complete ring (docs/MATH.md section 6) without cancellation; used only to
 /// scale the absolute tolerance. Zero for `P* = 0`.
 pub fn deflection_scale(c: &Coefficients) -> f64 {
+    scale_for_load(c.pstar, modal_compliance_sum(c))
+}
+
+/// `1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|` of [`deflection_scale`] (independent of the load).
+fn modal_compliance_sum(c: &Coefficients) -> f64 {
     let mut sum = 1.0 / c.a2.abs();
     for n in 1..=64 {
         let d = c.modal_stiffness(n as f64).abs();
@@ -246,7 +252,12 @@ pub fn deflection_scale(c: &Coefficients) -> f64 {
             sum += 2.0 / d;
         }
     }
-    let s = c.pstar.abs() / PI * sum;
+    sum
+}
+
+/// `(|P*|/pi) sum`, or `f64::MAX` where that is not finite.
+fn scale_for_load(pstar: f64, sum: f64) -> f64 {
+    let s = pstar.abs() / PI * sum;
     if s.is_finite() {
         s
     } else {
@@ -260,9 +271,10 @@ pub fn deflection_scale(c: &Coefficients) -> f64 {
 /// load no tolerance helps (`psi = 0` and `z = z_p` leave only rounding to control):
 /// `ringstiff::methods` solves a unit load there and scales the answer by linearity.
 pub fn absolute_scale(c: &Coefficients) -> f64 {
-    let unit = Coefficients { pstar: 1.0, ..*c };
-    deflection_scale(c)
-        .max(f64::EPSILON * deflection_scale(&unit))
+    // The modal sum does not depend on the load: the unit load's scale is the same sum.
+    let sum = modal_compliance_sum(c);
+    scale_for_load(c.pstar, sum)
+        .max(f64::EPSILON * scale_for_load(1.0, sum))
         .max(f64::MIN_POSITIVE)
 }
 
@@ -332,6 +344,7 @@ pub fn solve_with(
             modes = Some(m);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
+            let start = eq6_start(&problem, &opts);
             bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::DodgeClosure, _) => {
@@ -345,12 +358,14 @@ pub fn solve_with(
             let bc = complete_ring::two_region_conditions(c, l);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
+            let start = eq6_start(&problem, &opts);
             bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::CompleteRing, _) => {
             let bc = complete_ring::half_ring_conditions(c, l);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, half().map_err(fail)?).map_err(fail)?;
+            let start = eq6_start(&problem, &opts);
             bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::Coupled, Geometry::TwoRegion) => {
@@ -366,6 +381,20 @@ pub fn solve_with(
         }
     };
     RingSolution::new(*c, formulation, *options, l, solution, modes)
+}
+
+/// The start of an Eq. 6 solve: each region graded toward the load ([`start_mesh`]), with the
+/// solver's default number of subintervals per region.
+fn eq6_start<C: bvp::Conditions>(
+    problem: &Problem<Eq6, C>,
+    opts: &SolverOptions,
+) -> bvp::Start<'static> {
+    start_mesh::eq6_start(
+        problem.system(),
+        problem.domain(),
+        opts.initial_intervals,
+        opts.k,
+    )
 }
 
 /// A solver failure within `|D(n)| / A2 < RESONANCE_WINDOW` of a modal resonance is reported as
