@@ -32,6 +32,9 @@ pub(crate) struct BandLu {
     lower: Vec<usize>,
     /// The first row with a nonzero of `U` in each column.
     upper_top: Vec<usize>,
+    /// `1 / U[j][j]`: the solves multiply (a division on the substitutions' critical path
+    /// cost more than its rounding is worth).
+    inv_diag: Vec<f64>,
     /// Largest magnitude in `U`.
     pub u_max: f64,
 }
@@ -60,6 +63,7 @@ impl BandLu {
         self.ab.clear();
         self.ab.resize(n * (2 * kl + ku + 1), 0.0);
         self.pivots.clear();
+        self.inv_diag.clear();
         self.row_end.clear();
         self.row_end.extend(0..n);
         self.lower.clear();
@@ -125,10 +129,11 @@ impl BandLu {
             let below = &self.ab[j * ld + diag + 1..j * ld + diag + km + 1];
             let kt = below.iter().rposition(|&v| v != 0.0).map_or(0, |t| t + 1);
             self.lower.push(kt);
+            let inv = 1.0 / self.ab[j * ld + diag];
+            self.inv_diag.push(inv);
             if kt == 0 {
                 continue;
             }
-            let inv = 1.0 / self.ab[j * ld + diag];
             for v in &mut self.ab[j * ld + diag + 1..j * ld + diag + kt + 1] {
                 *v *= inv;
             }
@@ -182,7 +187,7 @@ impl BandLu {
             }
         }
         for j in (0..n).rev() {
-            let xj = b[j] / self.ab[j * ld + diag];
+            let xj = b[j] * self.inv_diag[j];
             b[j] = xj;
             if xj != 0.0 {
                 let top = self.upper_top[j];
@@ -203,7 +208,7 @@ impl BandLu {
             let top = self.upper_top[j];
             let u = &self.ab[j * ld + top + diag - j..j * ld + diag];
             let s: f64 = c[top..j].iter().zip(u).map(|(a, b)| a * b).sum();
-            c[j] = (c[j] - s) / self.ab[j * ld + diag];
+            c[j] = (c[j] - s) * self.inv_diag[j];
         }
         // L^T with the interchanges, backwards.
         for j in (0..n.saturating_sub(1)).rev() {

@@ -185,9 +185,12 @@ impl BorderedBand {
         self.norm1 = (nb > 0).then(|| self.column_norm1());
         self.order.clear();
         self.order.extend(0..self.nrows);
-        let start = std::mem::take(&mut self.start);
-        self.order.sort_by_key(|&r| start[r]);
-        self.start = start;
+        // Rows are usually pushed in the order of their first column already.
+        if !self.order.is_sorted_by_key(|&r| self.start[r]) {
+            let start = std::mem::take(&mut self.start);
+            self.order.sort_by_key(|&r| start[r]);
+            self.start = start;
+        }
         if nb == 0 {
             return self.factor_band();
         }

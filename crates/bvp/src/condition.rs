@@ -16,12 +16,17 @@ pub(crate) fn condition_1norm(
     let mut last_j = usize::MAX;
     // Hager's iteration usually settles in two steps (Higham, section 15.3); the safeguard
     // below covers the cases where it has not.
-    for _ in 0..2 {
+    const STEPS: usize = 2;
+    for step in 0..STEPS {
         y.copy_from_slice(&x);
         if !solve(&mut y) || y.iter().any(|v| !v.is_finite()) {
             return f64::INFINITY;
         }
         est = y.iter().map(|v| v.abs()).sum::<f64>();
+        if step + 1 == STEPS {
+            // The transposed solve below only chooses the next step's column.
+            break;
+        }
         for (zi, yi) in z.iter_mut().zip(&y) {
             *zi = if *yi >= 0.0 { 1.0 } else { -1.0 };
         }

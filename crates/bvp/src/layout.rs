@@ -4,6 +4,7 @@
 use std::sync::Arc;
 
 use crate::basis::{taylor, Basis};
+use crate::state_kernel::{self, Padded};
 
 /// Orders, offsets and the tabulated basis for one `k`.
 #[derive(Debug, Clone)]
@@ -29,6 +30,8 @@ pub(crate) struct Tables {
     pub basis: Basis,
     /// `jt[q][r * k + s] = J_q(t_r, s)` for `q = 0..=max m`.
     pub jt: Vec<Vec<f64>>,
+    /// `jt_padded[r][q][s] = J_q(t_r, s)`, padded for [`state_kernel`].
+    pub jt_padded: Vec<Padded>,
     /// `j1[q][s] = J_q(1, s)`.
     pub j1: Vec<Vec<f64>>,
     /// `tt[r][p] = t_r^p / p!` for `p < max m`.
@@ -77,6 +80,9 @@ impl Tables {
                 v
             })
             .collect();
+        let jt_padded = (0..k)
+            .map(|r| state_kernel::padded(k, mmax, |q, s| at_points[r][s][q]))
+            .collect();
         let j1 = (0..=mmax)
             .map(|q| (0..k).map(|s| at_one[s][q]).collect())
             .collect();
@@ -90,6 +96,7 @@ impl Tables {
                 let per_s: Vec<Vec<f64>> = (0..k).map(|s| all_q(ts, s)).collect();
                 PointTable {
                     t: ts,
+                    padded: state_kernel::padded(k, mmax, |q, s| per_s[s][q]),
                     taylor: (0..mmax).map(|p| taylor(ts, p)).collect(),
                     j: (0..=mmax)
                         .flat_map(|q| (0..k).map(move |s| (q, s)))
@@ -108,6 +115,7 @@ impl Tables {
             j_next,
             basis,
             jt,
+            jt_padded,
             j1,
             tt,
             samples,
@@ -123,6 +131,8 @@ pub(crate) struct PointTable {
     taylor: Vec<f64>,
     /// `j[q * k + s] = J_q(t, s)`, `q <= max m`.
     j: Vec<f64>,
+    /// The same, padded for [`state_kernel`].
+    padded: Padded,
 }
 
 /// Sample points with tables.
@@ -266,12 +276,16 @@ impl Layout {
             let off = self.offsets[i];
             let wi = self.local_values(w, i);
             let zi = &z[off..off + m];
-            for j in 0..m {
-                let q = m - j;
-                let v: f64 = zi[j..].iter().zip(&ht[..q]).map(|(a, b)| a * b).sum();
-                let jq = &tab.j[q * k..(q + 1) * k];
-                let acc: f64 = wi[..k].iter().zip(jq).map(|(a, b)| a * b).sum();
-                out[off + j] = v + hp[q] * acc;
+            let term = |zv: f64, p: usize| zv * ht[p];
+            let out = &mut out[off..off + m];
+            if !state_kernel::component_state(m, zi, &wi, &tab.padded, &hp, term, out) {
+                for j in 0..m {
+                    let q = m - j;
+                    let v: f64 = zi[j..].iter().zip(&ht[..q]).map(|(a, b)| a * b).sum();
+                    let jq = &tab.j[q * k..(q + 1) * k];
+                    let acc: f64 = wi[..k].iter().zip(jq).map(|(a, b)| a * b).sum();
+                    out[j] = v + hp[q] * acc;
+                }
             }
         }
     }

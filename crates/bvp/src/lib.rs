@@ -130,6 +130,7 @@ mod pseudo_transient;
 mod solution;
 mod solver;
 mod sparse;
+mod state_kernel;
 mod workspace;
 
 pub use conditions::{

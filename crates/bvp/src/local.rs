@@ -20,6 +20,7 @@ use crate::error::BvpError;
 use crate::jacobian::rhs_jacobian;
 use crate::layout::Layout;
 use crate::problem::OdeSystem;
+use crate::state_kernel;
 
 /// One subinterval of the mesh.
 #[derive(Debug, Clone, Copy)]
@@ -108,6 +109,18 @@ fn state_at_point(lay: &Layout, r: usize, hp: &[f64], zl: &[f64], w: &[f64], out
     for (i, &m) in lay.orders.iter().enumerate() {
         let off = lay.offsets[i];
         let zi = &zl[off..off + m];
+        if k <= state_kernel::PAD {
+            let mut wi = [0.0; state_kernel::PAD];
+            for (s, v) in wi.iter_mut().take(k).enumerate() {
+                *v = w[s * n + i];
+            }
+            let term = |zv: f64, p: usize| zv * hp[p] * ttr[p];
+            let table = &t.jt_padded[r];
+            let out = &mut out[off..off + m];
+            if state_kernel::component_state(m, zi, &wi, table, hp, term, out) {
+                continue;
+            }
+        }
         for j in 0..m {
             // sum_p z_{j+p} (h t_r)^p / p!
             let mut v = 0.0;
@@ -215,6 +228,7 @@ fn collocation_residual<S: OdeSystem>(
     // The first Newton step from a zero start (every step of a linear problem): the state is
     // zero at every point.
     let zero = zl.iter().chain(w).all(|&v| v == 0.0);
+    let constant = sys.is_linear() && sys.has_constant_coefficients();
     if zero {
         sc.zr.iter_mut().for_each(|v| *v = 0.0);
     }
@@ -233,17 +247,21 @@ fn collocation_residual<S: OdeSystem>(
         if !with_jacobian {
             continue;
         }
-        rhs_jacobian(
-            sys,
-            xr,
-            iv.region,
-            &sc.zr,
-            p,
-            &sc.f,
-            &mut sc.dfdz,
-            &mut sc.dfdp,
-            &mut sc.fd,
-        )?;
+        // A linear system with constant coefficients has the same Jacobian at every point
+        // (the declaration `linearize_constant` already relies on across subintervals).
+        if r == 0 || !constant {
+            rhs_jacobian(
+                sys,
+                xr,
+                iv.region,
+                &sc.zr,
+                p,
+                &sc.f,
+                &mut sc.dfdz,
+                &mut sc.dfdp,
+                &mut sc.fd,
+            )?;
+        }
         for i in 0..n {
             let row = r * n + i;
             let dfi = &sc.dfdz[i * mstar..(i + 1) * mstar];

@@ -1,0 +1,132 @@
+//! The state of one component at one point of a subinterval, by loops of fixed length: the
+//! kernel of [`Layout::state_with`](crate::layout::Layout::state_with) (error estimation, mesh
+//! transfer) and of the states at the collocation points (`local::state_at_point`: the
+//! rounding probe, Newton's residuals), for orders `m <= 8` and `k <= 8`.
+//!
+//! Derivative `j < m` of a component of order `m` is
+//! `sum_(p < m - j) term(z_(j+p), p) + h^(m-j) sum_(s < 8) w_s J_(m-j)(t, s)`, with the local
+//! values `w` and the table of `J_q(t, s)` padded with zeros past `k`. With `m` a constant the
+//! loops unroll and the derivatives' sums proceed side by side. The loops they replace ran
+//! over slices of varying length, and their loop control was most of the instructions of a
+//! sweep's state evaluations (`valgrind --tool=callgrind` on `ringstiff sweep`, 14 instructions
+//! per multiply-add). Each sum is taken in the same order as before (ascending `p`, then
+//! ascending `s`; the padding adds exact zeros), so the values are the same.
+
+/// Padded length of the `s` loop (`k <= PAD`); orders up to `PAD` use the kernel.
+pub(crate) const PAD: usize = 8;
+
+/// `table[q][s] = J_q(t, s)` for `q <= PAD`, `s < PAD`, zero past `k` and the largest order.
+pub(crate) type Padded = [[f64; PAD]; PAD + 1];
+
+/// The padded table of `j(q, s)` for `q <= mmax`, `s < k` (all zero if `k` or `mmax` exceeds
+/// [`PAD`]: the kernel is then not used).
+pub(crate) fn padded(k: usize, mmax: usize, j: impl Fn(usize, usize) -> f64) -> Padded {
+    let mut table = [[0.0; PAD]; PAD + 1];
+    if k <= PAD && mmax <= PAD {
+        for (q, row) in table.iter_mut().enumerate().take(mmax + 1) {
+            for (s, v) in row.iter_mut().enumerate().take(k) {
+                *v = j(q, s);
+            }
+        }
+    }
+    table
+}
+
+/// Derivatives `0..m` of one component into `out[..m]`, from its left values `z[..m]`, its
+/// padded local values `w`, the padded `table` at the point, the powers `hp[q] = h^q` and the
+/// Taylor term `term(z_(j+p), p)`. `false`, with nothing written, for `m > PAD`.
+#[inline]
+pub(crate) fn component_state(
+    m: usize,
+    z: &[f64],
+    w: &[f64; PAD],
+    table: &Padded,
+    hp: &[f64],
+    term: impl Fn(f64, usize) -> f64,
+    out: &mut [f64],
+) -> bool {
+    match m {
+        1 => fixed::<1>(z, w, table, hp, term, out),
+        2 => fixed::<2>(z, w, table, hp, term, out),
+        3 => fixed::<3>(z, w, table, hp, term, out),
+        4 => fixed::<4>(z, w, table, hp, term, out),
+        5 => fixed::<5>(z, w, table, hp, term, out),
+        6 => fixed::<6>(z, w, table, hp, term, out),
+        7 => fixed::<7>(z, w, table, hp, term, out),
+        8 => fixed::<8>(z, w, table, hp, term, out),
+        _ => return false,
+    }
+    true
+}
+
+#[inline(always)]
+fn fixed<const M: usize>(
+    z: &[f64],
+    w: &[f64; PAD],
+    table: &Padded,
+    hp: &[f64],
+    term: impl Fn(f64, usize) -> f64,
+    out: &mut [f64],
+) {
+    let (z, hp, out) = (&z[..M], &hp[..=M], &mut out[..M]);
+    for j in 0..M {
+        let q = M - j;
+        let mut taylor = 0.0;
+        for p in 0..q {
+            taylor += term(z[j + p], p);
+        }
+        let mut integral = 0.0;
+        for (ws, js) in w.iter().zip(&table[q]) {
+            integral += ws * js;
+        }
+        out[j] = taylor + hp[q] * integral;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against the loops it replaces, for every order and a short `k`.
+    #[test]
+    fn matches_the_loops_over_slices() {
+        let k = 5;
+        let j = |q: usize, s: usize| 0.1 * (q as f64 + 1.0) - 0.03 * (s as f64) * (q as f64);
+        let table = padded(k, PAD, j);
+        let mut w = [0.0; PAD];
+        for (s, v) in w.iter_mut().enumerate().take(k) {
+            *v = 1.0 / (s as f64 + 1.5);
+        }
+        let hp: Vec<f64> = (0..=PAD).map(|q| 0.7f64.powi(q as i32)).collect();
+        let z: Vec<f64> = (0..PAD).map(|p| (p as f64 * 0.9).sin()).collect();
+        let ht = |p: usize| 0.3f64.powi(p as i32) / (1..=p).product::<usize>().max(1) as f64;
+        for m in 1..=PAD {
+            let mut out = vec![f64::NAN; m];
+            assert!(component_state(
+                m,
+                &z,
+                &w,
+                &table,
+                &hp,
+                |zv, p| zv * ht(p),
+                &mut out
+            ));
+            for (jd, &got) in out.iter().enumerate() {
+                let q = m - jd;
+                let taylor: f64 = (0..q).map(|p| z[jd + p] * ht(p)).sum();
+                let integral: f64 = (0..k).map(|s| w[s] * j(q, s)).sum();
+                assert_eq!(got, taylor + hp[q] * integral, "m {m}, derivative {jd}");
+            }
+        }
+        let mut out = vec![0.0; PAD + 1];
+        assert!(!component_state(
+            PAD + 1,
+            &z,
+            &w,
+            &table,
+            &hp,
+            |zv, _| zv,
+            &mut out
+        ));
+    }
+}
