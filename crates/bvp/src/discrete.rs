@@ -59,6 +59,38 @@ pub(crate) struct Spare {
     pub(crate) scratch: Scratch,
     z: Vec<f64>,
     w: Vec<f64>,
+    /// The rest of the per-mesh vectors, cleared: a sweep case solves two meshes, and
+    /// allocating these afresh for each was a fifth of its calls to the allocator.
+    vectors: MeshVectors,
+}
+
+/// Per-mesh vectors of a [`Discrete`] besides the blocks and unknowns.
+#[derive(Default)]
+struct MeshVectors {
+    intervals: Vec<Interval>,
+    region_state: Vec<usize>,
+    links: Vec<usize>,
+    y: Vec<f64>,
+    g: Vec<f64>,
+    dgdy: Vec<f64>,
+    dgdp: Vec<f64>,
+    cond_pattern: Vec<(usize, usize)>,
+    rhs: Vec<f64>,
+}
+
+impl MeshVectors {
+    fn cleared(mut self) -> Self {
+        self.intervals.clear();
+        self.region_state.clear();
+        self.links.clear();
+        self.y.clear();
+        self.g.clear();
+        self.dgdy.clear();
+        self.dgdp.clear();
+        self.cond_pattern.clear();
+        self.rhs.clear();
+        self
+    }
 }
 
 impl Spare {
@@ -120,8 +152,27 @@ impl<'a> Discrete<'a> {
         spare: Spare,
     ) -> Self {
         let mstar = lay.mstar;
-        let mut intervals = Vec::with_capacity(mesh.intervals());
-        let mut region_state = Vec::with_capacity(mesh.region_count());
+        let Spare {
+            mut blocks,
+            band,
+            scratch,
+            mut z,
+            mut w,
+            vectors,
+        } = spare;
+        let MeshVectors {
+            mut intervals,
+            mut region_state,
+            links,
+            y,
+            g,
+            dgdy,
+            dgdp,
+            cond_pattern,
+            rhs,
+        } = vectors.cleared();
+        intervals.reserve(mesh.intervals());
+        region_state.reserve(mesh.region_count());
         let mut state = 0;
         for r in 0..mesh.region_count() {
             region_state.push(state);
@@ -137,13 +188,6 @@ impl<'a> Discrete<'a> {
             state += mstar;
         }
         let nint = intervals.len();
-        let Spare {
-            mut blocks,
-            band,
-            scratch,
-            mut z,
-            mut w,
-        } = spare;
         if blocks.len() < nint {
             blocks.resize_with(nint, LocalBlock::default);
         }
@@ -164,14 +208,14 @@ impl<'a> Discrete<'a> {
             scratch,
             solver,
             band,
-            links: Vec::new(),
+            links,
             sparse: None,
-            y: Vec::new(),
-            g: Vec::new(),
-            dgdy: Vec::new(),
-            dgdp: Vec::new(),
-            cond_pattern: Vec::new(),
-            rhs: Vec::new(),
+            y,
+            g,
+            dgdy,
+            dgdp,
+            cond_pattern,
+            rhs,
         }
     }
 
@@ -207,6 +251,17 @@ impl<'a> Discrete<'a> {
             scratch: self.scratch,
             z: self.z,
             w: self.w,
+            vectors: MeshVectors {
+                intervals: self.intervals,
+                region_state: self.region_state,
+                links: self.links,
+                y: self.y,
+                g: self.g,
+                dgdy: self.dgdy,
+                dgdp: self.dgdp,
+                cond_pattern: self.cond_pattern,
+                rhs: self.rhs,
+            },
         }
     }
 

@@ -282,21 +282,28 @@ fn collocation_residual<S: OdeSystem>(
                     let q = m - j;
                     let scale = d * sc.hp[q];
                     let jq = &lay.t.jt[q][r * k..(r + 1) * k];
-                    for s in 0..k {
-                        wmat[row * kn + s * n + ip] -= scale * jq[s];
+                    let wrow = &mut wmat[row * kn + ip..(row + 1) * kn];
+                    for (x, &v) in wrow.iter_mut().step_by(n).zip(jq) {
+                        *x -= scale * v;
                     }
                 }
             }
             wmat[row * kn + row] += 1.0;
-            // V row: -df/dZ times dZ/dz_l, stored in the first m* columns of the block.
+            // V row: -df/dZ times dZ/dz_l, stored in the first m* columns of the block. (A zero
+            // entry of df/dZ adds an exact zero: skipped.)
+            let (hp, ttr) = (&sc.hp, &lay.t.tt[r]);
             for (ip, &m) in lay.orders.iter().enumerate() {
                 let off = lay.offsets[ip];
-                for jp in 0..m {
+                let dfi = &dfi[off..off + m];
+                let vrow = &mut block[row * stride + off..row * stride + off + m];
+                for (jp, out) in vrow.iter_mut().enumerate() {
                     let mut v = 0.0;
-                    for j in 0..=jp {
-                        v += dfi[off + j] * sc.hp[jp - j] * lay.t.tt[r][jp - j];
+                    for (j, &d) in dfi[..=jp].iter().enumerate() {
+                        if d != 0.0 {
+                            v += d * hp[jp - j] * ttr[jp - j];
+                        }
                     }
-                    block[row * stride + off + jp] = -v;
+                    *out = -v;
                 }
             }
             for q in 0..np {
@@ -384,14 +391,16 @@ pub(crate) fn linearize<S: OdeSystem>(
                 block.gamma[row * mstar + off + j + p_] += sc.hf[p_];
             }
             let q = m - j;
-            for s in 0..k {
-                let b = sc.hp[q] * lay.t.j1[q][s];
+            let grow = &mut block.gamma[row * mstar..(row + 1) * mstar];
+            let prow = &mut block.pi[row * np..(row + 1) * np];
+            for (s, &j1) in lay.t.j1[q][..k].iter().enumerate() {
+                let b = sc.hp[q] * j1;
                 let src = &block.xyphi[(s * n + i) * stride..(s * n + i + 1) * stride];
-                for c in 0..mstar {
-                    block.gamma[row * mstar + c] -= b * src[c];
+                for (g, &x) in grow.iter_mut().zip(&src[..mstar]) {
+                    *g -= b * x;
                 }
-                for c in 0..np {
-                    block.pi[row * np + c] += b * src[mstar + c];
+                for (g, &x) in prow.iter_mut().zip(&src[mstar..mstar + np]) {
+                    *g += b * x;
                 }
                 block.crhs[row] -= b * src[stride - 1];
             }
@@ -543,14 +552,22 @@ pub(crate) fn perturbation_rhs(
     out: &mut [f64],
 ) {
     let mmax = *lay.orders.iter().max().unwrap_or(&1);
-    let mut hp = Vec::with_capacity(mmax + 1);
+    // The powers of h on the stack for the orders met in practice.
+    let mut stack = [0.0; 16];
+    let mut heap = Vec::new();
+    let hp: &mut [f64] = if mmax < stack.len() {
+        &mut stack[..=mmax]
+    } else {
+        heap.resize(mmax + 1, 0.0);
+        &mut heap
+    };
     let mut x = 1.0;
-    for _ in 0..=mmax {
-        hp.push(x);
+    for v in hp.iter_mut() {
+        *v = x;
         x *= h;
     }
     block.lu.solve_in_place(v, 1);
-    apply_b(lay, &hp, v, 1, 0, out);
+    apply_b(lay, hp, v, 1, 0, out);
     for o in out.iter_mut() {
         *o = -*o;
     }

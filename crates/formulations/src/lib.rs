@@ -280,16 +280,29 @@ pub fn absolute_scale(c: &Coefficients) -> f64 {
 
 /// The wavenumber `n <= 256` with the smallest `|D(n)|` (docs/MATH.md section 6) and `D(n) / A2`.
 pub fn nearest_resonance(c: &Coefficients) -> (u32, f64) {
-    // The first of the smallest, as `Iterator::min_by` would give (a plain loop: this scan
-    // runs once per solve, and a sweep solves thousands).
+    let a2 = c.a2;
+    if !(a2.is_finite() && a2 != 0.0) {
+        return (0..=256u32)
+            .map(|n| (n, c.modal_stiffness(f64::from(n)) / a2))
+            .filter(|(_, d)| d.is_finite())
+            .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .unwrap_or((0, 1.0));
+    }
+    // The same for a finite, nonzero `A2`, dividing once: the first of the smallest finite
+    // `|D(n)|` (as `min_by` gives), which is the smallest `|D(n) / A2|` to rounding. A sweep
+    // runs this scan once per solve, and the divisions were most of its time.
     let mut nearest: Option<(u32, f64)> = None;
     for n in 0..=256u32 {
-        let d = c.modal_stiffness(f64::from(n)) / c.a2;
+        let d = c.modal_stiffness(f64::from(n));
         if d.is_finite() && nearest.is_none_or(|(_, best)| d.abs() < best.abs()) {
             nearest = Some((n, d));
         }
     }
-    nearest.unwrap_or((0, 1.0))
+    // A quotient that overflows would have been passed over, and every larger one too.
+    nearest
+        .map(|(n, d)| (n, d / a2))
+        .filter(|(_, d)| d.is_finite())
+        .unwrap_or((0, 1.0))
 }
 
 /// Solves one formulation on the geometry and to the tolerance of `options`.

@@ -166,7 +166,8 @@ impl Monitor {
 
     /// The `x` in `[lo, hi]` where the cumulative monitor reaches `target`: Newton's method
     /// from `guess` (the derivative is the monitor, positive), kept inside a bracket that
-    /// bisection shrinks when a step leaves it. A mesh point needs no more than six digits.
+    /// bisection shrinks when a step leaves it. It stops once a step is below `1e-4` of the
+    /// region: a start mesh needs no finer grading.
     fn invert(&self, target: f64, guess: f64, lo: f64, hi: f64) -> Option<f64> {
         let (mut lo, mut hi) = (lo, hi);
         let mut x = if guess > lo && guess < hi {
@@ -182,7 +183,7 @@ impl Monitor {
                 lo = x;
             }
             let step = f / self.density(x);
-            if step.abs() <= 1e-6 * self.length {
+            if step.abs() <= 1e-4 * self.length {
                 return (x - step).is_finite().then_some((x - step).clamp(lo, hi));
             }
             let next = x - step;
@@ -191,7 +192,7 @@ impl Monitor {
             } else {
                 0.5 * (lo + hi)
             };
-            if hi - lo <= 1e-6 * self.length {
+            if hi - lo <= 1e-4 * self.length {
                 break;
             }
         }

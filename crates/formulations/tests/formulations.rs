@@ -144,3 +144,19 @@ fn options_out_of_range_are_typed_errors() {
         Err(FormulationError::UnsupportedGeometry { .. })
     ));
 }
+
+/// The nearest resonance divides by `A2` once; it is the mode that scanning every `D(n) / A2`
+/// finds, with the same value, from rest to past the critical speed and the resonances.
+#[test]
+fn the_nearest_resonance_is_the_scan_of_every_relative_modal_stiffness() {
+    for step in 0..=120 {
+        let rpm = 60.0 * step as f64;
+        let c = Coefficients::new(&paper(rpm));
+        let scan = (0..=256u32)
+            .map(|n| (n, c.modal_stiffness(f64::from(n)) / c.a2))
+            .filter(|(_, d)| d.is_finite())
+            .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .unwrap();
+        assert_eq!(formulations::nearest_resonance(&c), scan, "{rpm} rpm");
+    }
+}
