@@ -34,6 +34,8 @@ pub(crate) struct Tables {
     pub jt_padded: Vec<Padded>,
     /// `j1[q][s] = J_q(1, s)`.
     pub j1: Vec<Vec<f64>>,
+    /// The same, padded for [`state_kernel`].
+    pub j1_padded: Padded,
     /// `tt[r][p] = t_r^p / p!` for `p < max m`.
     pub tt: Vec<Vec<f64>>,
     /// Tables at the points error estimation and mesh transfer use.
@@ -86,6 +88,7 @@ impl Tables {
         let j1 = (0..=mmax)
             .map(|q| (0..k).map(|s| at_one[s][q]).collect())
             .collect();
+        let j1_padded = state_kernel::padded(k, mmax, |q, s| at_one[s][q]);
         let tt = t
             .iter()
             .map(|&tr| (0..mmax).map(|p| taylor(tr, p)).collect())
@@ -117,6 +120,7 @@ impl Tables {
             jt,
             jt_padded,
             j1,
+            j1_padded,
             tt,
             samples,
         }

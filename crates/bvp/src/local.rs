@@ -171,6 +171,17 @@ fn continuity_residual(
     e.resize(lay.mstar, 0.0);
     for (i, &m) in lay.orders.iter().enumerate() {
         let off = lay.offsets[i];
+        if k <= state_kernel::PAD {
+            let mut wi = [0.0; state_kernel::PAD];
+            for (s, v) in wi.iter_mut().take(k).enumerate() {
+                *v = w[s * lay.n + i];
+            }
+            let (zl, zr, e) = (&zl[off..off + m], &zr[off..off + m], &mut e[off..off + m]);
+            let table = &lay.t.j1_padded;
+            if state_kernel::component_end_residual(m, zl, zr, &wi, table, hp, hf, e) {
+                continue;
+            }
+        }
         for j in 0..m {
             let mut v = zr[off + j];
             for p in 0..(m - j) {
@@ -191,6 +202,23 @@ fn apply_b(lay: &Layout, hp: &[f64], v: &[f64], stride: usize, col: usize, out: 
     let k = lay.k();
     for (i, &m) in lay.orders.iter().enumerate() {
         let off = lay.offsets[i];
+        if k <= state_kernel::PAD && m <= state_kernel::PAD {
+            // Gathered and padded with zeros, for loops of fixed length (the same sums).
+            let mut vi = [0.0; state_kernel::PAD];
+            for (s, x) in vi.iter_mut().take(k).enumerate() {
+                *x = v[(s * lay.n + i) * stride + col];
+            }
+            let table = &lay.t.j1_padded;
+            for (j, o) in out[off..off + m].iter_mut().enumerate() {
+                let q = m - j;
+                let mut acc = 0.0;
+                for (js, x) in table[q].iter().zip(&vi) {
+                    acc += js * x;
+                }
+                *o = hp[q] * acc;
+            }
+            continue;
+        }
         for j in 0..m {
             let q = m - j;
             let mut acc = 0.0;

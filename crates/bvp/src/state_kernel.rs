@@ -1,7 +1,8 @@
 //! The state of one component at one point of a subinterval, by loops of fixed length: the
 //! kernel of [`Layout::state_with`](crate::layout::Layout::state_with) (error estimation, mesh
 //! transfer) and of the states at the collocation points (`local::state_at_point`: the
-//! rounding probe, Newton's residuals), for orders `m <= 8` and `k <= 8`.
+//! rounding probe, Newton's residuals), and of the continuity residual at a subinterval's end,
+//! for orders `m <= 8` and `k <= 8`.
 //!
 //! Derivative `j < m` of a component of order `m` is
 //! `sum_(p < m - j) term(z_(j+p), p) + h^(m-j) sum_(s < 8) w_s J_(m-j)(t, s)`, with the local
@@ -83,6 +84,61 @@ fn fixed<const M: usize>(
     }
 }
 
+/// The continuity residual of one component of order `m` into `e[..m]`:
+/// `e_j = zr_j - sum_(p < m-j) zl_(j+p) hf[p] - hp[m-j] sum_s J_(m-j)(1, s) w_s`, the
+/// subtractions in the order of the loop it replaces (`local::continuity_residual`), with
+/// `table` the padded `J_q(1, s)`. `false`, with nothing written, for `m > PAD`.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn component_end_residual(
+    m: usize,
+    zl: &[f64],
+    zr: &[f64],
+    w: &[f64; PAD],
+    table: &Padded,
+    hp: &[f64],
+    hf: &[f64],
+    e: &mut [f64],
+) -> bool {
+    match m {
+        1 => end_fixed::<1>(zl, zr, w, table, hp, hf, e),
+        2 => end_fixed::<2>(zl, zr, w, table, hp, hf, e),
+        3 => end_fixed::<3>(zl, zr, w, table, hp, hf, e),
+        4 => end_fixed::<4>(zl, zr, w, table, hp, hf, e),
+        5 => end_fixed::<5>(zl, zr, w, table, hp, hf, e),
+        6 => end_fixed::<6>(zl, zr, w, table, hp, hf, e),
+        7 => end_fixed::<7>(zl, zr, w, table, hp, hf, e),
+        8 => end_fixed::<8>(zl, zr, w, table, hp, hf, e),
+        _ => return false,
+    }
+    true
+}
+
+#[inline(always)]
+fn end_fixed<const M: usize>(
+    zl: &[f64],
+    zr: &[f64],
+    w: &[f64; PAD],
+    table: &Padded,
+    hp: &[f64],
+    hf: &[f64],
+    e: &mut [f64],
+) {
+    let (zl, zr, hp, hf, e) = (&zl[..M], &zr[..M], &hp[..=M], &hf[..M], &mut e[..M]);
+    for j in 0..M {
+        let q = M - j;
+        let mut v = zr[j];
+        for p in 0..q {
+            v -= zl[j + p] * hf[p];
+        }
+        let mut acc = 0.0;
+        for (js, ws) in table[q].iter().zip(w) {
+            acc += js * ws;
+        }
+        e[j] = v - hp[q] * acc;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -128,5 +184,38 @@ mod tests {
             |zv, _| zv,
             &mut out
         ));
+    }
+
+    /// The continuity residual against the loop it replaces.
+    #[test]
+    fn the_end_residual_matches_its_loop() {
+        let k = 6;
+        let j = |q: usize, s: usize| 0.2 / (q as f64 + s as f64 + 1.0);
+        let table = padded(k, PAD, j);
+        let mut w = [0.0; PAD];
+        for (s, v) in w.iter_mut().enumerate().take(k) {
+            *v = (s as f64 * 1.3).cos();
+        }
+        let hp: Vec<f64> = (0..=PAD).map(|q| 0.4f64.powi(q as i32)).collect();
+        let hf: Vec<f64> = (0..=PAD)
+            .map(|p| 0.4f64.powi(p as i32) / (p + 1) as f64)
+            .collect();
+        let zl: Vec<f64> = (0..PAD).map(|p| 1.0 / (p as f64 + 2.0)).collect();
+        let zr: Vec<f64> = (0..PAD).map(|p| (p as f64).sqrt()).collect();
+        for m in 1..=PAD {
+            let mut e = vec![f64::NAN; m];
+            assert!(component_end_residual(
+                m, &zl, &zr, &w, &table, &hp, &hf, &mut e
+            ));
+            for (jd, &got) in e.iter().enumerate() {
+                let q = m - jd;
+                let mut v = zr[jd];
+                for p in 0..q {
+                    v -= zl[jd + p] * hf[p];
+                }
+                let acc: f64 = (0..k).map(|s| j(q, s) * w[s]).sum();
+                assert_eq!(got, v - hp[q] * acc, "m {m}, derivative {jd}");
+            }
+        }
     }
 }

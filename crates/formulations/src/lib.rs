@@ -290,12 +290,18 @@ pub fn nearest_resonance(c: &Coefficients) -> (u32, f64) {
     }
     // The same for a finite, nonzero `A2`, dividing once: the first of the smallest finite
     // `|D(n)|` (as `min_by` gives), which is the smallest `|D(n) / A2|` to rounding. A sweep
-    // runs this scan once per solve, and the divisions were most of its time.
+    // runs this scan once per solve; it stops where no larger `n` can come closer.
+    let floor = ModalFloor::of(c);
     let mut nearest: Option<(u32, f64)> = None;
     for n in 0..=256u32 {
         let d = c.modal_stiffness(f64::from(n));
         if d.is_finite() && nearest.is_none_or(|(_, best)| d.abs() < best.abs()) {
             nearest = Some((n, d));
+        }
+        if let (Some(floor), Some((_, best))) = (&floor, nearest) {
+            if floor.exceeds_from(f64::from(n + 1), best.abs()) {
+                break;
+            }
         }
     }
     // A quotient that overflows would have been passed over, and every larger one too.
@@ -303,6 +309,41 @@ pub fn nearest_resonance(c: &Coefficients) -> (u32, f64) {
         .map(|(n, d)| (n, d / a2))
         .filter(|(_, d)| d.is_finite())
         .unwrap_or((0, 1.0))
+}
+
+/// A lower bound of `|D(n)|` for large `n`, to end the scan of [`nearest_resonance`]: with
+/// `u = n^2` and `u >= 2 |A4 / A5|`, the term `A3^2 u / (A5 u + A4)` is at most `2 A3^2 / |A5|`
+/// in magnitude, so `|D(n)| >= u^2 - |A1| u - |A2| - 2 A3^2 / |A5|`, which increases with `u`
+/// for `u >= |A1| / 2`.
+struct ModalFloor {
+    a1: f64,
+    rest: f64,
+    from_u: f64,
+}
+
+impl ModalFloor {
+    /// `None` when `A5 = 0` or a coefficient is not finite (the scan then runs to the end).
+    fn of(c: &Coefficients) -> Option<Self> {
+        let (a1, a5) = (c.a1.abs(), c.a5.abs());
+        let rest = c.a2.abs() + 2.0 * c.a3 * c.a3 / a5;
+        let from_u = (2.0 * c.a4.abs() / a5).max(0.5 * a1);
+        (a5 > 0.0 && rest.is_finite() && from_u.is_finite() && a1.is_finite()).then_some(Self {
+            a1,
+            rest,
+            from_u,
+        })
+    }
+
+    /// Whether every `|D(m)|`, `m >= n`, exceeds `best`, with a margin for the rounding of the
+    /// computed `D(m)` (a few units of the size of its terms).
+    fn exceeds_from(&self, n: f64, best: f64) -> bool {
+        let u = n * n;
+        if u < self.from_u {
+            return false;
+        }
+        let size = u * u + self.a1 * u + self.rest;
+        u * u - self.a1 * u - self.rest > best + 16.0 * f64::EPSILON * size
+    }
 }
 
 /// Solves one formulation on the geometry and to the tolerance of `options`.

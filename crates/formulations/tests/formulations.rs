@@ -149,9 +149,23 @@ fn options_out_of_range_are_typed_errors() {
 /// finds, with the same value, from rest to past the critical speed and the resonances.
 #[test]
 fn the_nearest_resonance_is_the_scan_of_every_relative_modal_stiffness() {
-    for step in 0..=120 {
-        let rpm = 60.0 * step as f64;
-        let c = Coefficients::new(&paper(rpm));
+    let stiff = |rpm: f64, foundation_lb_in3: f64| {
+        let mut ip = Ring::dodge1965().inch_pound();
+        ip.foundation_lb_in3 = foundation_lb_in3;
+        let ring = Ring::from_inch_pound(&ip).unwrap();
+        let load = Load::from_lb(-1.0).unwrap();
+        Model::new(ring, Speed::from_rpm(rpm).unwrap(), load)
+            .groups()
+            .unwrap()
+    };
+    for step in 0..=360 {
+        let rpm = 20.0 * (step % 121) as f64 * 3.0;
+        let groups = match step / 121 {
+            0 => paper(rpm),
+            1 => stiff(rpm, 2.7),
+            _ => stiff(rpm, 270.0),
+        };
+        let c = Coefficients::new(&groups);
         let scan = (0..=256u32)
             .map(|n| (n, c.modal_stiffness(f64::from(n)) / c.a2))
             .filter(|(_, d)| d.is_finite())
