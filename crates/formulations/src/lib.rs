@@ -21,6 +21,11 @@
 //! for the paper's model), which balances the six state components; [`RingSolution`] converts
 //! back.
 //!
+//! ## Start mesh
+//! The complete-ring formulations start from four subintervals per region graded toward the
+//! load by the characteristic roots of Eq. 6 (`docs/MATH.md` section 6.4): on stiff foundations
+//! a uniform start missed its first error estimate. The Dodge closure starts uniform.
+//!
 //! ## Tolerance
 //! [`CollocationOptions::tol`] is passed to the solver as `rtol = tol` and `atol = tol * s`,
 //! where `s = (|P*|/pi) (1/|A2| + 2 sum_{n=1}^{64} 1/|D(n)|)` bounds the amplitude of the
@@ -403,7 +408,10 @@ pub fn solve_with(
             modes = Some(m);
             let problem =
                 Problem::new(Eq6::with_scale(c, l), bc, two().map_err(fail)?).map_err(fail)?;
-            let start = eq6_start(&problem, &opts);
+            // The uniform start: graded like the complete ring's, the closure's sweep at the
+            // default tolerance ran 8% slower (`ringstiff sweep --method colloc-dodge --grid
+            // rpm=100:1600:30 --grid foundation-lb-in3=log:2.7:270:20`), its solution not being
+            // the decaying response from the load that the grading models.
             bvp::solve_with(&problem, &opts, &start, workspace).map_err(fail)?
         }
         (Formulation::DodgeClosure, _) => {
@@ -442,8 +450,8 @@ pub fn solve_with(
     RingSolution::new(*c, formulation, *options, l, solution, modes)
 }
 
-/// The start of an Eq. 6 solve: each region graded toward the load ([`start_mesh`]), with the
-/// solver's default number of subintervals per region.
+/// The start of a complete-ring Eq. 6 solve: each region graded toward the load
+/// ([`start_mesh`]), with the solver's default number of subintervals per region.
 fn eq6_start<C: bvp::Conditions>(
     problem: &Problem<Eq6, C>,
     opts: &SolverOptions,

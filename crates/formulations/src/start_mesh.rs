@@ -1,4 +1,5 @@
-//! The start mesh of the Eq. 6 routes, graded to the ring's response to the point load.
+//! The start mesh of the complete ring's Eq. 6 routes (`colloc-ring`, both geometries), graded
+//! to the ring's response to the point load.
 //!
 //! The solver refines any start mesh until its error estimate meets the tolerance, so the start
 //! mesh decides cost, not accuracy. A uniform start suits a ring whose response fills the whole
@@ -6,7 +7,8 @@
 //! the response is a near field that decays away from the load within a fraction of the ring.
 //! A uniform start then fails its first error estimate there, and the solver has to select a
 //! second pair of meshes (on the 1,000-case grid of `cargo bench --bench sweep`, 55% of the
-//! cases did).
+//! cases did; from this start, 7%). The Dodge closure keeps the uniform start: graded, its
+//! sweeps ran slower (see `solve_with`).
 //!
 //! This start equidistributes a model of the collocation error monitor `|z^(p)|^(1/p)` built
 //! from the characteristic roots of Eq. 6 (Eq. 9, in the stretched angle `x`): the response to
