@@ -79,9 +79,28 @@ impl SmallLu {
 
     /// Solve `A X = B` in place for the row-major `n x ncols` block `b`.
     pub fn solve_in_place(&self, b: &mut [f64], ncols: usize) {
-        if ncols == 1 {
-            return self.solve_vector(b);
+        // The condensation's block has `m* + np + 1` columns: with the width a constant the
+        // row operations unroll (same operations, same order).
+        match ncols {
+            1 => self.solve_vector(b),
+            2 => self.solve_block::<2>(b),
+            3 => self.solve_block::<3>(b),
+            4 => self.solve_block::<4>(b),
+            5 => self.solve_block::<5>(b),
+            6 => self.solve_block::<6>(b),
+            7 => self.solve_block::<7>(b),
+            8 => self.solve_block::<8>(b),
+            9 => self.solve_block::<9>(b),
+            _ => self.solve_columns(b, ncols),
         }
+    }
+
+    fn solve_block<const NCOLS: usize>(&self, b: &mut [f64]) {
+        self.solve_columns(b, NCOLS);
+    }
+
+    #[inline(always)]
+    fn solve_columns(&self, b: &mut [f64], ncols: usize) {
         let n = self.n;
         let b = &mut b[..n * ncols];
         for (c, &p) in self.swaps.iter().enumerate() {

@@ -88,13 +88,13 @@ pub(crate) struct LocalResidual {
 
 /// `hp[p] = h^p` and `hf[p] = h^p / p!` for `p <= upto`.
 fn fill_powers(hp: &mut Vec<f64>, hf: &mut Vec<f64>, h: f64, upto: usize) {
-    hp.clear();
-    hf.clear();
+    hp.resize(upto + 1, 0.0);
+    hf.resize(upto + 1, 0.0);
     let mut v = 1.0;
     let mut f = 1.0;
-    for p in 0..=upto {
-        hp.push(v);
-        hf.push(f);
+    for (p, (a, b)) in hp.iter_mut().zip(hf.iter_mut()).enumerate() {
+        *a = v;
+        *b = f;
         v *= h;
         f *= h / (p + 1) as f64;
     }
