@@ -31,8 +31,10 @@ use num_complex::Complex64;
 /// The order `p` of the monitor for `k` Gauss points: `k + 2`. On the coarse meshes the half
 /// ring starts from, the error of `z` falls like `h^8` to `h^9` at `k = 7` (observed by the
 /// solver over three nested meshes), not like the asymptotic `h^min(k + 6, 2k) = h^13`. On the
-/// grid of `cargo bench --bench sweep` at tol 1e-8, `p = 9` and `p = 10` accepted the most
-/// cases on the first pair of meshes (93%), `p = 8` 91% and `p = 12` 87%.
+/// 1,000 cases of `cargo bench --bench sweep` (tol 1e-8), `p = 9` accepted the most on the
+/// first pair of meshes, 932; `p = 8` 927, `p = 10` 930, `p = 11` 909 and `p = 12` 868
+/// (`mesh_iterations = 2` in the output of `ringstiff sweep --method colloc-ring --half-ring
+/// --tol 1e-8 --grid rpm=100:2800:40 --grid foundation-lb-in3=log:2.7:270:25`).
 fn monitor_order(k: usize) -> f64 {
     (k + 2) as f64
 }
