@@ -303,16 +303,17 @@ impl<'a> Discrete<'a> {
     /// region and width as one already condensed on this mesh (to within a few units of
     /// rounding: the two halves of a halved subinterval) shares its condensation, copied, and
     /// has only its right-hand sides evaluated. A uniform mesh condenses once per region; a
-    /// mesh whose widths take a few values (a halved one, or a start graded in powers of two)
-    /// once per width. The widths are looked up among the last [`SHARED_WIDTHS`] condensed.
+    /// mesh whose widths take a few values once per width (a graded start of four subintervals
+    /// and its halving: four each). The widths are looked up among the last [`SHARED_WIDTHS`]
+    /// condensed.
     fn linearize_constant<S: OdeSystem, C: Conditions>(
         &mut self,
         prob: &Problem<S, C>,
     ) -> Result<f64, BvpError> {
         let lay = self.lay;
         let (mstar, kn) = (lay.mstar, lay.local());
-        // (region, width, subinterval that holds the condensation) of the last ones condensed,
-        // the newest at `next % SHARED_WIDTHS`.
+        // (region, width, subinterval that holds the condensation) of the last ones condensed;
+        // the next one condensed goes to `next % SHARED_WIDTHS`.
         let mut condensed = [(usize::MAX, 0.0f64, 0usize); SHARED_WIDTHS];
         let mut next = 0;
         let mut res: f64 = 0.0;

@@ -184,7 +184,7 @@ impl Layout {
     }
 
     /// Component `i`'s local values `w_{s,i}`, `s < k` (`k <= 7`), on the stack.
-    fn local_values(&self, w: &[f64], i: usize) -> [f64; 8] {
+    pub(crate) fn local_values(&self, w: &[f64], i: usize) -> [f64; 8] {
         let mut wi = [0.0; 8];
         for (s, v) in wi.iter_mut().take(self.k()).enumerate() {
             *v = w[s * self.n + i];

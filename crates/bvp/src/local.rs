@@ -110,10 +110,7 @@ fn state_at_point(lay: &Layout, r: usize, hp: &[f64], zl: &[f64], w: &[f64], out
         let off = lay.offsets[i];
         let zi = &zl[off..off + m];
         if k <= state_kernel::PAD {
-            let mut wi = [0.0; state_kernel::PAD];
-            for (s, v) in wi.iter_mut().take(k).enumerate() {
-                *v = w[s * n + i];
-            }
+            let wi = lay.local_values(w, i);
             let term = |zv: f64, p: usize| zv * hp[p] * ttr[p];
             let table = &t.jt_padded[r];
             let out = &mut out[off..off + m];
@@ -172,10 +169,7 @@ fn continuity_residual(
     for (i, &m) in lay.orders.iter().enumerate() {
         let off = lay.offsets[i];
         if k <= state_kernel::PAD {
-            let mut wi = [0.0; state_kernel::PAD];
-            for (s, v) in wi.iter_mut().take(k).enumerate() {
-                *v = w[s * lay.n + i];
-            }
+            let wi = lay.local_values(w, i);
             let (zl, zr, e) = (&zl[off..off + m], &zr[off..off + m], &mut e[off..off + m]);
             let table = &lay.t.j1_padded;
             if state_kernel::component_end_residual(m, zl, zr, &wi, table, hp, hf, e) {

@@ -13,6 +13,24 @@
 //! per multiply-add). Each sum is taken in the same order as before (ascending `p`, then
 //! ascending `s`; the padding adds exact zeros), so the values are the same.
 
+/// `$kernel::<M>(args)` for the order `$m` as a constant `M` in `1..=8`; a larger order returns
+/// `false` from the calling function.
+macro_rules! by_order {
+    ($m:expr, $kernel:ident($($arg:expr),*)) => {
+        match $m {
+            1 => $kernel::<1>($($arg),*),
+            2 => $kernel::<2>($($arg),*),
+            3 => $kernel::<3>($($arg),*),
+            4 => $kernel::<4>($($arg),*),
+            5 => $kernel::<5>($($arg),*),
+            6 => $kernel::<6>($($arg),*),
+            7 => $kernel::<7>($($arg),*),
+            8 => $kernel::<8>($($arg),*),
+            _ => return false,
+        }
+    };
+}
+
 /// Padded length of the `s` loop (`k <= PAD`); orders up to `PAD` use the kernel.
 pub(crate) const PAD: usize = 8;
 
@@ -46,17 +64,7 @@ pub(crate) fn component_state(
     term: impl Fn(f64, usize) -> f64,
     out: &mut [f64],
 ) -> bool {
-    match m {
-        1 => fixed::<1>(z, w, table, hp, term, out),
-        2 => fixed::<2>(z, w, table, hp, term, out),
-        3 => fixed::<3>(z, w, table, hp, term, out),
-        4 => fixed::<4>(z, w, table, hp, term, out),
-        5 => fixed::<5>(z, w, table, hp, term, out),
-        6 => fixed::<6>(z, w, table, hp, term, out),
-        7 => fixed::<7>(z, w, table, hp, term, out),
-        8 => fixed::<8>(z, w, table, hp, term, out),
-        _ => return false,
-    }
+    by_order!(m, fixed(z, w, table, hp, term, out));
     true
 }
 
@@ -100,17 +108,7 @@ pub(crate) fn component_end_residual(
     hf: &[f64],
     e: &mut [f64],
 ) -> bool {
-    match m {
-        1 => end_fixed::<1>(zl, zr, w, table, hp, hf, e),
-        2 => end_fixed::<2>(zl, zr, w, table, hp, hf, e),
-        3 => end_fixed::<3>(zl, zr, w, table, hp, hf, e),
-        4 => end_fixed::<4>(zl, zr, w, table, hp, hf, e),
-        5 => end_fixed::<5>(zl, zr, w, table, hp, hf, e),
-        6 => end_fixed::<6>(zl, zr, w, table, hp, hf, e),
-        7 => end_fixed::<7>(zl, zr, w, table, hp, hf, e),
-        8 => end_fixed::<8>(zl, zr, w, table, hp, hf, e),
-        _ => return false,
-    }
+    by_order!(m, end_fixed(zl, zr, w, table, hp, hf, e));
     true
 }
 
