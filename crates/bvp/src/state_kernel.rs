@@ -7,7 +7,7 @@
 //! Derivative `j < m` of a component of order `m` is
 //! `sum_(p < m - j) term(z_(j+p), p) + h^(m-j) sum_(s < 8) w_s J_(m-j)(t, s)`, with the local
 //! values `w` and the table of `J_q(t, s)` padded with zeros past `k`. With `m` a constant the
-//! loops unroll and the derivatives' sums proceed side by side. The loops they replace ran
+//! loops unroll into straight-line code with no bounds checks. The loops they replace ran
 //! over slices of varying length, and their loop control was most of the instructions of a
 //! sweep's state evaluations (`valgrind --tool=callgrind` on `ringstiff sweep`, 14 instructions
 //! per multiply-add). Each sum is taken in the same order as before (ascending `p`, then

@@ -516,3 +516,40 @@ fn map_error(c: &Coefficients, method: Method, e: BvpError) -> FormulationError 
         source => FormulationError::Solver { method, source },
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use shell::{Load, Model, Ring, Speed};
+
+    /// The bound that ends the nearest-resonance scan holds: wherever it says every later
+    /// `|D(m)|` exceeds a value, they do. And it does end the scan early on the paper's ring
+    /// (so the scan's test against the full one covers the early exit).
+    #[test]
+    fn the_modal_floor_is_a_lower_bound_and_ends_the_scan() {
+        for rpm in [0.0, 400.0, 1600.0, 3000.0, 6000.0] {
+            let model = Model::new(
+                Ring::dodge1965(),
+                Speed::from_rpm(rpm).unwrap(),
+                Load::from_lb(-1.0).unwrap(),
+            );
+            let c = Coefficients::new(&model.groups().unwrap());
+            let floor = ModalFloor::of(&c).unwrap();
+            let d: Vec<f64> = (0..=256u32)
+                .map(|n| c.modal_stiffness(f64::from(n)).abs())
+                .collect();
+            let mut first = None;
+            for n in 1..=256usize {
+                // No claim that every later |D(m)| exceeds their own minimum.
+                let later = d[n..].iter().fold(f64::INFINITY, |a, &v| a.min(v));
+                assert!(!floor.exceeds_from(n as f64, later), "{rpm} rpm, n = {n}");
+                // Where the scan stops: the bound passes the best |D| before n.
+                let best = d[..n].iter().fold(f64::INFINITY, |a, &v| a.min(v));
+                if floor.exceeds_from(n as f64, best) {
+                    first.get_or_insert(n);
+                }
+            }
+            assert!(first.is_some_and(|n| n < 64), "{rpm} rpm: {first:?}");
+        }
+    }
+}

@@ -262,7 +262,8 @@ mod tests {
     use crate::complete_ring::eq6_scale;
     use shell::{Coefficients, InchPound, Load, Model, Ring, Speed};
 
-    fn eq6(rpm: f64, foundation_lb_in3: f64) -> (Eq6, f64) {
+    /// The paper's ring on another foundation, at `rpm`, under 1 lb.
+    fn coefficients(rpm: f64, foundation_lb_in3: f64) -> Coefficients {
         let mut ip: InchPound = Ring::dodge1965().inch_pound();
         ip.foundation_lb_in3 = foundation_lb_in3;
         let model = Model::new(
@@ -270,17 +271,32 @@ mod tests {
             Speed::from_rpm(rpm).unwrap(),
             Load::from_lb(-1.0).unwrap(),
         );
-        let c = Coefficients::new(&model.groups().unwrap());
+        Coefficients::new(&model.groups().unwrap())
+    }
+
+    fn eq6(rpm: f64, foundation_lb_in3: f64) -> (Eq6, f64) {
+        let c = coefficients(rpm, foundation_lb_in3);
         let l = eq6_scale(&c);
         (Eq6::with_scale(&c, l), std::f64::consts::PI * l)
     }
 
+    /// Each root solves the cubic, and the three are its three roots (not one found twice):
+    /// their sum is `-H1` and their product `H3`.
     #[test]
     fn roots_solve_the_cubic() {
         for (rpm, kf) in [(100.0, 2.7), (400.0, 27.0), (2700.0, 2.7), (1500.0, 270.0)] {
             let (e, _) = eq6(rpm, kf);
             let h = e.characteristic();
-            for q in cubic_roots(h).unwrap() {
+            let roots = cubic_roots(h).unwrap();
+            let sum: Complex64 = roots.iter().sum();
+            let product: Complex64 = roots.iter().product();
+            let big = roots.iter().map(|q| q.norm()).fold(0.0f64, f64::max);
+            assert!((sum + h[0]).norm() <= 1e-12 * big, "{rpm} {kf}: {roots:?}");
+            assert!(
+                (product - h[2]).norm() <= 1e-12 * big.powi(3),
+                "{rpm} {kf}: {roots:?}"
+            );
+            for q in roots {
                 let v = ((q + h[0]) * q + h[1]) * q - h[2];
                 let size = q.norm().powi(3) + h[0].abs() * q.norm_sqr() + h[1].abs() * q.norm();
                 assert!(
@@ -304,7 +320,7 @@ mod tests {
 
     #[test]
     fn stiff_foundations_grade_toward_the_load() {
-        // 270 lb/in^3 at 100 rpm: the near field decays within a third of the half ring.
+        // 270 lb/in^3 at 100 rpm: a near field that decays away from the load.
         let (e, len) = eq6(100.0, 270.0);
         let pts = graded_points(e.characteristic(), len, 4, 7).unwrap();
         let (first, last) = (pts[1] - pts[0], pts[4] - pts[3]);
@@ -344,14 +360,7 @@ mod tests {
     /// second pair (12 subintervals, 30 solved).
     #[test]
     fn a_stiff_ring_is_accepted_on_its_first_pair_of_meshes() {
-        let mut ip: InchPound = Ring::dodge1965().inch_pound();
-        ip.foundation_lb_in3 = 270.0;
-        let model = Model::new(
-            Ring::from_inch_pound(&ip).unwrap(),
-            Speed::from_rpm(100.0).unwrap(),
-            Load::from_lb(-1.0).unwrap(),
-        );
-        let c = Coefficients::new(&model.groups().unwrap());
+        let c = coefficients(100.0, 270.0);
         let options = crate::CollocationOptions {
             tol: 1e-8,
             ..crate::CollocationOptions::DEFAULT

@@ -159,7 +159,7 @@ fn the_nearest_resonance_is_the_scan_of_every_relative_modal_stiffness() {
             .unwrap()
     };
     for step in 0..=360 {
-        let rpm = 20.0 * (step % 121) as f64 * 3.0;
+        let rpm = 60.0 * (step % 121) as f64;
         let groups = match step / 121 {
             0 => paper(rpm),
             1 => stiff(rpm, 2.7),
